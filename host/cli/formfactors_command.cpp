@@ -10,11 +10,9 @@
 
 #include "commands.h"
 #include "formfactor/cache.h"
-#include "formfactor/exact_matrix.h"
 #include "formfactor/from_mesh.h"
-#include "formfactor/hemicube/hemicube.h"
-#include "formfactor/raycast/raycast.h"
 #include "formfactor/matrix_stats.h"
+#include "formfactor/method.h"
 #include "io/atomic_file.h"
 #include "progress.h"
 #include "scene/load_scene.h"
@@ -26,54 +24,15 @@ namespace {
 
 struct FormFactorsOptions {
   std::string scene;
-  std::string method = "exact-unoccluded";
+  FormFactorMethod method{"exact-unoccluded"};
   std::string out;
   double patch_size = 0;
   std::string units;
-  int threads = 0;
-  int resolution = 128;  // hemicube
-  int samples = 16;      // raycast: sample points per patch of a pair (a square)
-  std::uint32_t seed = 1;
   std::string cache_dir;
   bool no_cache = false;
   bool json = false;
   bool quiet = false;
 };
-
-FormFactorMatrix compute(const FormFactorScene& s, const FormFactorsOptions& o, Progress& progress) {
-  if (o.method == "exact-unoccluded") {
-    if (!s.occluders.empty())
-      throw std::runtime_error("--method exact-unoccluded computes factors without visibility and this scene has " +
-                               std::to_string(s.occluders.size()) + " occluder faces: it would ignore them");
-    ExactMatrixOptions e;
-    e.threads = o.threads;
-    e.progress = [&](double f) { progress.update(f); };
-    return exact_unoccluded_form_factors(s, e);
-  }
-  if (o.method == "hemicube") {
-    formfactor::HemicubeOptions h;
-    h.resolution = o.resolution;
-    h.threads = o.threads;
-    h.progress = [&](double f) { progress.update(f); };
-    return formfactor::hemicube_form_factors(s, h);
-  }
-  if (o.method == "raycast") {
-    formfactor::RaycastOptions r;
-    r.samples_per_pair = o.samples;
-    r.seed = o.seed;
-    r.threads = o.threads;
-    r.progress = [&](double f) { progress.update(f); };
-    return formfactor::raycast_form_factors(s, r);
-  }
-  throw std::invalid_argument("unknown --method " + o.method);
-}
-
-// Everything that changes the numbers, for the cache key (threads do not).
-std::string method_key(const FormFactorsOptions& o) {
-  if (o.method == "hemicube") return "hemicube resolution=" + std::to_string(o.resolution);
-  if (o.method == "raycast") return "raycast samples=" + std::to_string(o.samples) + " seed=" + std::to_string(o.seed);
-  return o.method;
-}
 
 void write_outputs(const FormFactorsOptions& o, const scene::PatchMesh& mesh, const FormFactorMatrix& f) {
   const std::filesystem::path out = o.out;
@@ -106,12 +65,12 @@ int run_formfactors(const FormFactorsOptions& o) {
 
   // The cache key names the method and every parameter that changes the numbers (not threads).
   const FormFactorCache cache(o.cache_dir.empty() ? FormFactorCache::default_directory() : std::filesystem::path(o.cache_dir));
-  const std::uint64_t key = form_factor_key(s, method_key(o));
+  const std::uint64_t key = form_factor_key(s, form_factor_method_key(o.method));
   Progress progress("form factors", o.quiet || o.json);
   const auto start = std::chrono::steady_clock::now();
   std::optional<FormFactorMatrix> cached = o.no_cache ? std::nullopt : cache.load(key);
   const bool hit = cached.has_value();
-  const FormFactorMatrix f = hit ? std::move(*cached) : compute(s, o, progress);
+  const FormFactorMatrix f = hit ? std::move(*cached) : compute_form_factors(s, o.method, [&](double done) { progress.update(done); });
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   progress.done();
   if (!hit && !o.no_cache) {
@@ -123,7 +82,7 @@ int run_formfactors(const FormFactorsOptions& o) {
   }
   write_outputs(o, mesh, f);
   const MatrixStats st = matrix_stats(s, f);
-  const nlohmann::json report{{"scene", o.scene},         {"method", o.method},
+  const nlohmann::json report{{"scene", o.scene},         {"method", o.method.name},
                               {"patches", f.patch_count}, {"occluder_faces", s.occluders.size()},
                               {"seconds", seconds},       {"row_sum", {{"min", st.min_row_sum}, {"mean", st.mean_row_sum}, {"max", st.max_row_sum}}},
                               {"max_reciprocity_error", st.max_reciprocity_error},
@@ -133,7 +92,7 @@ int run_formfactors(const FormFactorsOptions& o) {
   if (o.json) std::printf("%s\n", report.dump(2).c_str());
   else
     std::printf("%d patches, %s (cache %s): %.3f s; row sums %.6f..%.6f (mean %.6f), reciprocity error %.2g, %.1f%% zero; wrote %s\n",
-                f.patch_count, o.method.c_str(), o.no_cache ? "off" : hit ? "hit" : "miss", seconds, st.min_row_sum, st.max_row_sum, st.mean_row_sum,
+                f.patch_count, o.method.name.c_str(), o.no_cache ? "off" : hit ? "hit" : "miss", seconds, st.min_row_sum, st.max_row_sum, st.mean_row_sum,
                 st.max_reciprocity_error, 100 * st.zero_fraction, o.out.c_str());
   return 0;
 }
@@ -144,20 +103,16 @@ void add_formfactors_command(CLI::App& app) {
   auto o = std::make_shared<FormFactorsOptions>();
   CLI::App* cmd = app.add_subcommand("formfactors", "Compute a scene's form factors and write them as CSV");
   cmd->add_option("SCENE", o->scene, "Scene file (OBJ+MTL, glTF, glb)")->required();
-  cmd->add_option("--method", o->method,
-                  "raycast (Embree visibility between stratified samples, exact point-to-polygon kernel, pairs once), "
-                  "hemicube (CPU rasterised, per patch centroid), or exact-unoccluded (contour integral, no visibility: "
-                  "empty convex rooms only)")
-      ->check(CLI::IsMember({"raycast", "hemicube", "exact-unoccluded"}));
-  cmd->add_option("--resolution", o->resolution, "hemicube: pixels across the top face (even)")->check(CLI::Range(2, 4096));
-  cmd->add_option("--samples", o->samples, "raycast: sample points per patch, a perfect square (4, 16, 64, ...)")
+  cmd->add_option("--method", o->method.name, form_factor_method_help())->check(CLI::IsMember(form_factor_method_names()));
+  cmd->add_option("--resolution", o->method.resolution, "hemicube: pixels across the top face (even)")->check(CLI::Range(2, 4096));
+  cmd->add_option("--samples", o->method.samples, "raycast: sample points per patch, a perfect square (4, 16, 64, ...)")
       ->check(CLI::Range(1, 4096));
-  cmd->add_option("--seed", o->seed, "raycast: seed of the jittered samples");
+  cmd->add_option("--seed", o->method.seed, "raycast: seed of the jittered samples");
   cmd->add_option("--out", o->out, "CSV of i,j,F rows; the patch table goes beside it")->required();
   cmd->add_option("--patch-size", o->patch_size, "Target patch size in scene units (default: extent / 16)")
       ->check(CLI::NonNegativeNumber);
   cmd->add_option("--units", o->units, "Scene units: mm, cm, m, or metres per unit");
-  cmd->add_option("--threads", o->threads, "Worker threads (default: every core)")->check(CLI::NonNegativeNumber);
+  cmd->add_option("--threads", o->method.threads, "Worker threads (default: every core)")->check(CLI::NonNegativeNumber);
   cmd->add_option("--cache", o->cache_dir, "Form-factor cache folder (default: $RADBAKE_CACHE, $XDG_CACHE_HOME/radbake)");
   cmd->add_flag("--no-cache", o->no_cache, "Compute afresh and do not store");
   cmd->add_flag("--json", o->json, "Print the report as JSON");

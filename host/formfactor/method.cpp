@@ -1,0 +1,67 @@
+#include "formfactor/method.h"
+
+#include <algorithm>
+#include <chrono>
+#include <stdexcept>
+
+#include "formfactor/exact_matrix.h"
+#include "formfactor/hemicube/hemicube.h"
+#include "formfactor/raycast/raycast.h"
+
+namespace radbake {
+
+const std::vector<std::string>& form_factor_method_names() {
+  static const std::vector<std::string> names{"raycast", "hemicube", "exact-unoccluded"};
+  return names;
+}
+
+std::string form_factor_method_help() {
+  return "raycast (Embree visibility between stratified samples, exact point-to-polygon kernel, pairs once), "
+         "hemicube (CPU rasterised, per patch centroid), or exact-unoccluded (contour integral, no visibility: "
+         "empty convex rooms only)";
+}
+
+std::string form_factor_method_key(const FormFactorMethod& m) {
+  if (m.name == "hemicube") return "hemicube resolution=" + std::to_string(m.resolution);
+  if (m.name == "raycast") return "raycast samples=" + std::to_string(m.samples) + " seed=" + std::to_string(m.seed);
+  return m.name;
+}
+
+FormFactorMatrix compute_form_factors(const FormFactorScene& s, const FormFactorMethod& m,
+                                      const std::function<void(double)>& progress, FormFactorRunStats* stats) {
+  const auto start = std::chrono::steady_clock::now();
+  FormFactorRunStats run;
+  FormFactorMatrix f;
+  if (m.name == "exact-unoccluded") {
+    if (!s.occluders.empty())
+      throw std::invalid_argument("form-factor method exact-unoccluded computes factors without visibility and this scene has " +
+                                  std::to_string(s.occluders.size()) + " occluder faces: it would ignore them");
+    ExactMatrixOptions e;
+    e.threads = m.threads;
+    e.progress = progress;
+    f = exact_unoccluded_form_factors(s, e);
+  } else if (m.name == "hemicube") {
+    formfactor::HemicubeOptions h;
+    h.resolution = m.resolution;
+    h.threads = m.threads;
+    h.progress = progress;
+    f = formfactor::hemicube_form_factors(s, h);
+  } else if (m.name == "raycast") {
+    formfactor::RaycastOptions r;
+    r.samples_per_pair = m.samples;
+    r.seed = m.seed;
+    r.threads = m.threads;
+    r.progress = progress;
+    formfactor::RaycastStats rs;
+    f = formfactor::raycast_form_factors(s, r, &rs);
+    run.rays = rs.rays;
+    run.pairs = rs.pairs;
+  } else {
+    throw std::invalid_argument("unknown form-factor method '" + m.name + "'");
+  }
+  run.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  if (stats) *stats = run;
+  return f;
+}
+
+}  // namespace radbake

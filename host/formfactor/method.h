@@ -1,0 +1,44 @@
+// One way in to every form-factor method: the name the CLI and the bake use, the knobs, the text that
+// keys the cache, and the computation. New methods are added here and nowhere else.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "formfactor/patch_geometry.h"
+
+namespace radbake {
+
+struct FormFactorMethod {
+  std::string name = "raycast";  // one of form_factor_method_names()
+  int resolution = 128;          // hemicube: pixels across the top face
+  int samples = 16;              // raycast: sample points per patch of a pair (a perfect square)
+  std::uint32_t seed = 1;        // raycast: seed of the jittered samples
+  int threads = 0;               // 0: every core; never changes the numbers
+};
+
+// "raycast", "hemicube", "exact-unoccluded", ...
+const std::vector<std::string>& form_factor_method_names();
+// For --help: what each method does and costs.
+std::string form_factor_method_help();
+
+// Everything that changes the numbers, as text for the cache key: the name and the parameters the
+// method reads (threads never).
+std::string form_factor_method_key(const FormFactorMethod& method);
+
+// What a computation measured, for reports; fields a method does not have stay 0.
+struct FormFactorRunStats {
+  double seconds = 0;
+  std::uint64_t rays = 0;
+  std::uint64_t pairs = 0;
+};
+
+// Throws std::invalid_argument for an unknown method or bad parameters, and for exact-unoccluded on a
+// scene with occluders (it would ignore them).
+FormFactorMatrix compute_form_factors(const FormFactorScene& scene, const FormFactorMethod& method,
+                                      const std::function<void(double)>& progress = {},
+                                      FormFactorRunStats* stats = nullptr);
+
+}  // namespace radbake
