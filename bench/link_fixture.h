@@ -1,10 +1,18 @@
 // The emulator reached over each of its links, for benchmarks: pipes (the default), a
-// pseudo-terminal (as a UART board would be) and TCP on loopback.
+// pseudo-terminal (as a UART board would be) and TCP on loopback; and the occluded scene the
+// link's byte counts are measured on.
 #pragma once
 
+#include <filesystem>
 #include <memory>
 #include <string>
 #include <vector>
+
+#include "formfactor/from_mesh.h"
+#include "formfactor/raycast/raycast.h"
+#include "radiosity_problem.h"
+#include "scene/load_scene.h"
+#include "scene/mesher.h"
 
 #include "target/emulator_transport.h"
 #include "transport/serial_transport.h"
@@ -43,5 +51,32 @@ class ConnectedEmulator {
   std::unique_ptr<AnnouncedEmulator> announced_;  // declared first: destroyed after the transport
   std::unique_ptr<Transport> transport_;
 };
+
+// The project's Cornell box with its blocks (scenes/cornell-box.obj, millimetres), meshed at
+// `patch_size` and ray cast at 4 samples a pair: RGB materials from its MTL, about half of its
+// factors 0 (coplanar and hidden pairs). Every patch is kept, also those under the blocks that see
+// nothing (the bake culls them; the link's figures only need the matrix).
+inline RadiosityProblem cornell_box_problem(double patch_size) {
+  const auto path = std::filesystem::path(__FILE__).parent_path().parent_path() / "scenes" / "cornell-box.obj";
+  const scene::Scene s = scene::load_scene(path).scene;
+  const scene::PatchMesh mesh = scene::mesh_scene(s, {patch_size});
+  formfactor::RaycastOptions options;
+  options.samples_per_pair = 4;
+  const FormFactorMatrix f = formfactor::raycast_form_factors(form_factor_scene(mesh), options);
+  RadiosityProblem p;
+  p.patch_count = f.patch_count;
+  p.channel_count = 3;
+  p.form_factors = f.values;
+  for (const scene::Patch& patch : mesh.patches) {
+    const scene::Material& m = s.materials[static_cast<std::size_t>(patch.material)];
+    p.area.push_back(patch.area);
+    for (int c = 0; c < 3; ++c) {
+      p.reflectance.push_back(m.reflectance[c]);
+      p.emission.push_back(m.emission[c]);
+    }
+  }
+  p.validate();
+  return p;
+}
 
 }  // namespace radbake::bench

@@ -28,3 +28,4 @@ if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64|i.86")
   radbake_firmware_flags(radbake_solver_float_check)
   set(RADBAKE_FLOAT_CHECK_FLAG -mgeneral-regs-only CACHE INTERNAL "")
 endif()
+

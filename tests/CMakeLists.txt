@@ -20,6 +20,8 @@ target_include_directories(radbake_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 radbake_warnings(radbake_tests)
 gtest_discover_tests(radbake_tests DISCOVERY_TIMEOUT 60)
 
+add_subdirectory(bake)
+
 # The float check must be able to fail: the same flag on a file with one double in it has to be
 # refused by the compiler, or the firmware check proves nothing.
 if(RADBAKE_FLOAT_CHECK_FLAG)
@@ -88,3 +90,29 @@ foreach(case cornell_box:140 CornellBox-Original:0.5)
       PASS_REGULAR_EXPRESSION "[0-9]+ patches, ${method} \\(cache off\\).*row sums [0-9.]+\\.\\.[0-9.]+ .*reciprocity error")
   endforeach()
 endforeach()
+
+# radbake bake as a user runs it: a small Cornell box end to end, and each kind of bad input failing
+# with a non-zero exit and a message that names what is wrong (two tests each: CTest checks either
+# the status or the output).
+set(_bake_text "${PROJECT_SOURCE_DIR}/scenes/cornell-box.obj --patch-size 140 --ff-samples 4 --quiet --cache ${CMAKE_CURRENT_BINARY_DIR}/bakecache")
+separate_arguments(_bake_args UNIX_COMMAND "${_bake_text}")
+add_test(NAME cli_bake_bakes_the_cornell_box COMMAND radbake bake ${_bake_args} --out ${CMAKE_CURRENT_BINARY_DIR}/bake-cli)
+set_tests_properties(cli_bake_bakes_the_cornell_box PROPERTIES
+  PASS_REGULAR_EXPRESSION "153 patches.*converged.*view.png, lightmap.png, lightmap.exr, scene.glb")
+foreach(case
+    "missing_scene|${CMAKE_CURRENT_BINARY_DIR}/no-such-scene.obj --out ${CMAKE_CURRENT_BINARY_DIR}/bake-x|no-such-scene.obj"
+    "unknown_target|${_bake_text} --target bluetooth:1 --out ${CMAKE_CURRENT_BINARY_DIR}/bake-x|bluetooth"
+    "unknown_preset|${_bake_text} --quality ultra --out ${CMAKE_CURRENT_BINARY_DIR}/bake-x|ultra"
+    "unwritable_output|${_bake_text} --out /proc/radbake-bake|/proc"
+    "camera_inside_a_wall|${_bake_text} --camera 278,274,559.2,278,274,0,0,1,0,40 --out ${CMAKE_CURRENT_BINARY_DIR}/bake-x|back_wall")
+  string(REPLACE "|" ";" _parts "${case}")
+  list(GET _parts 0 name)
+  list(GET _parts 1 args)
+  list(GET _parts 2 says)
+  separate_arguments(args UNIX_COMMAND "${args}")
+  add_test(NAME cli_bake_refuses_${name} COMMAND radbake bake ${args})
+  set_tests_properties(cli_bake_refuses_${name} PROPERTIES WILL_FAIL TRUE)
+  add_test(NAME cli_bake_names_the_problem_of_${name} COMMAND radbake bake ${args})
+  set_tests_properties(cli_bake_names_the_problem_of_${name} PROPERTIES PASS_REGULAR_EXPRESSION "${says}")
+endforeach()
+add_subdirectory(qemu)

@@ -102,7 +102,7 @@ void on_begin_scene(Session& s, const protocol::Frame& f) {
   s.patches_loaded = 0;
   s.columns_loaded = 0;
   s.column_offset = 0;
-  s.mantissas = reinterpret_cast<uint16_t*>(s.memory.arena + solver_bytes);
+  s.mantissas = static_cast<uint16_t*>(static_cast<void*>(s.memory.arena + solver_bytes));  // 4-aligned offset
   s.shifts = m.mode == SolveMode::resident ? s.memory.arena + solver_bytes + align4(size_t{m.patch_count} * m.patch_count * 2)
                                            : nullptr;
   s.state = TargetState::loading;
@@ -138,16 +138,36 @@ void on_patches(Session& s, const protocol::Frame& f) {
   send_ok(s, f.header.sequence);
 }
 
-// Copies a run of mantissas into `column` at the run's offset, checking every factor ≤ 1.
-bool store_run(const protocol::ColumnRun& run, const uint8_t* data, uint16_t* column) {
+// Expands a run into `column` at the run's offset, dense or zero runs (decode has checked that
+// its records cover exactly count entries), checking every factor ≤ 1. A refused run may leave
+// entries past the column's received ones written, which nothing reads before they are sent again.
+bool store_run(const protocol::ColumnRun& run, const uint8_t* body, size_t body_bytes, uint16_t* column) {
   const uint32_t one = run.shift >= 16 ? 0xFFFFu : 1u << run.shift;
-  for (uint16_t k = 0; k < run.count; ++k) {
-    const uint16_t m = protocol::load_u16(data + 2u * k);
-    if (m > one) return false;
-    column[run.offset + k] = m;
+  uint16_t* out = column + run.offset;
+  if (!run.zero_runs) {
+    for (uint16_t k = 0; k < run.count; ++k) {
+      const uint16_t m = protocol::load_u16(body + 2u * k);
+      if (m > one) return false;
+      out[k] = m;
+    }
+    return true;
   }
-  return true;
+  protocol::ZeroRunReader records(body, body_bytes, run.count);
+  protocol::ZeroRunRecord record{};
+  uint32_t k = 0;
+  while (records.next(&record)) {  // at most count entries in all, the reader's guarantee
+    for (uint8_t z = 0; z < record.zeros; ++z) out[k++] = 0;
+    for (uint8_t l = 0; l < record.literal_count; ++l) {
+      const uint16_t m = protocol::load_u16(record.literals + 2u * l);
+      if (m > one) return false;
+      out[k++] = m;
+    }
+  }
+  return records.complete();
 }
+
+const uint8_t* run_body(const protocol::Frame& f) { return f.payload + protocol::kColumnRunHeaderBytes; }
+size_t run_body_bytes(const protocol::Frame& f) { return f.header.length - protocol::kColumnRunHeaderBytes; }
 
 uint16_t* slot_data(Session& s, uint8_t slot) {
   return s.mantissas + static_cast<size_t>(slot) * align4(size_t{s.patch_count} * 2) / 2;
@@ -163,7 +183,7 @@ void on_resident_column(Session& s, const protocol::Frame& f, const protocol::Co
     return send_error(s, f.header.sequence, ErrorCode::out_of_order, run.offset, s.column_offset);
   if (run.offset != 0 && run.shift != s.column_shift)
     return send_error(s, f.header.sequence, ErrorCode::bad_column, run.column);
-  if (!store_run(run, f.payload + protocol::kColumnRunHeaderBytes, s.mantissas + size_t{run.column} * s.patch_count))
+  if (!store_run(run, run_body(f), run_body_bytes(f), s.mantissas + size_t{run.column} * s.patch_count))
     return send_error(s, f.header.sequence, ErrorCode::bad_column, run.column);
   s.column_shift = run.shift;
   s.column_offset = static_cast<uint16_t>(run.offset + run.count);
@@ -191,7 +211,7 @@ void on_streaming_column(Session& s, const protocol::Frame& f, const protocol::C
   if (run.offset != target.received)
     return send_error(s, f.header.sequence, ErrorCode::out_of_order, run.offset, target.received);
   if (run.offset != 0 && run.shift != target.shift) return send_error(s, f.header.sequence, ErrorCode::bad_column, run.column);
-  if (!store_run(run, f.payload + protocol::kColumnRunHeaderBytes, slot_data(s, slot)))
+  if (!store_run(run, run_body(f), run_body_bytes(f), slot_data(s, slot)))
     return send_error(s, f.header.sequence, ErrorCode::bad_column, run.column);
   target.shift = run.shift;
   target.received = static_cast<uint16_t>(run.offset + run.count);
@@ -201,7 +221,9 @@ void on_streaming_column(Session& s, const protocol::Frame& f, const protocol::C
 
 void on_column(Session& s, const protocol::Frame& f) {
   protocol::ColumnRun run{};
-  if (!protocol::decode(f.payload, f.header.length, &run)) return send_error(s, f.header.sequence, ErrorCode::bad_length);
+  size_t malformed_at = 0;  // detail: where in the payload it stops making sense
+  if (!protocol::decode(f.payload, f.header.length, &run, &malformed_at))
+    return send_error(s, f.header.sequence, ErrorCode::bad_length, static_cast<uint16_t>(malformed_at));
   if (s.state == TargetState::idle) return send_error(s, f.header.sequence, ErrorCode::bad_state, 0, 0);
   if (run.column >= s.patch_count) return send_error(s, f.header.sequence, ErrorCode::out_of_range, run.column);
   if (run.count == 0 || run.count > s.patch_count - run.offset || run.offset >= s.patch_count)

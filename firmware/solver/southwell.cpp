@@ -81,11 +81,11 @@ SolverError solver_init(Solver& s, uint8_t* arena, size_t arena_bytes, uint16_t 
   const size_t values = static_cast<size_t>(patch_count) * channel_count;
   s.patch_count = patch_count;
   s.channel_count = channel_count;
-  s.area = reinterpret_cast<uint32_t*>(arena);
+  s.area = static_cast<uint32_t*>(static_cast<void*>(arena));  // 4-aligned by contract
   s.radiosity = s.area + patch_count;
   s.unshot = s.radiosity + values;
-  s.reflectance = reinterpret_cast<uint16_t*>(s.unshot + values);
-  s.carry = reinterpret_cast<int16_t*>(arena + (needed - align4(values * sizeof(int16_t))));
+  s.reflectance = static_cast<uint16_t*>(static_cast<void*>(s.unshot + values));
+  s.carry = static_cast<int16_t*>(static_cast<void*>(arena + (needed - align4(values * sizeof(int16_t)))));
   return SolverError::none;
 }
 

@@ -39,9 +39,13 @@ std::uint8_t column_shift(double largest, int bits) {
   return static_cast<std::uint8_t>(shift);
 }
 
+// One column's account, in area units × F (not yet divided by anything).
 struct ColumnStats {
-  double energy_error;  // |Σ_j A_j (F^q_ji − F_ji)| / A_i
-  std::uint64_t zeroed;
+  double energy;          // Σ_j A_j F_ji
+  double energy_error;    // Σ_j A_j (F^q_ji − F_ji)
+  double zeroed_energy;   // Σ_j A_j F_ji over F_ji > 0 with F^q_ji = 0
+  std::uint64_t zeroed;   // those entries
+  std::uint64_t zeros;    // entries with F^q_ji = 0
 };
 
 // One column: floor every mantissa, then round up, largest remainder first, while that brings
@@ -75,9 +79,14 @@ ColumnStats quantise_column(const RadiosityProblem& p, const std::vector<std::ui
     ++m[j];
     rounded += area[j];
   }
-  ColumnStats stats{std::abs(exact - rounded) / (unit * area[i]), 0};
-  for (int j = 0; j < n; ++j)
-    if (p.F(j, i) > 0 && m[j] == 0) ++stats.zeroed;
+  ColumnStats stats{exact / unit, (rounded - exact) / unit, 0, 0, 0};
+  for (int j = 0; j < n; ++j) {
+    if (m[j] != 0) continue;
+    ++stats.zeros;
+    if (p.F(j, i) == 0) continue;
+    ++stats.zeroed;
+    stats.zeroed_energy += static_cast<double>(area[j]) * p.F(j, i);
+  }
   return stats;
 }
 
@@ -112,12 +121,24 @@ QuantisedScene quantise(const RadiosityProblem& p, const QuantiseOptions& option
 
   q.mantissa.resize(static_cast<std::size_t>(n) * n);
   q.shift.resize(static_cast<std::size_t>(n));
+  double energy = 0, error = 0, abs_error = 0, zeroed_energy = 0;
+  std::uint64_t zeros = 0;
   for (int i = 0; i < n; ++i) {
     const ColumnStats s = quantise_column(p, q.area, i, options.form_factor_bits,
                                           q.mantissa.data() + static_cast<std::size_t>(i) * n, q.shift[i]);
-    q.max_column_energy_error = std::max(q.max_column_energy_error, s.energy_error);
+    q.max_column_energy_error = std::max(q.max_column_energy_error, std::abs(s.energy_error) / q.area[i]);
     q.zeroed_form_factors += s.zeroed;
+    energy += s.energy;
+    error += s.energy_error;
+    abs_error += std::abs(s.energy_error);
+    zeroed_energy += s.zeroed_energy;
+    zeros += s.zeros;
   }
+  // A scene whose patches see nothing carries no energy: nothing to lose either.
+  q.energy_error_fraction = energy > 0 ? error / energy : 0.0;
+  q.energy_error_abs_fraction = energy > 0 ? abs_error / energy : 0.0;
+  q.zeroed_energy_fraction = energy > 0 ? zeroed_energy / energy : 0.0;
+  q.zero_fraction = static_cast<double>(zeros) / (static_cast<double>(n) * n);
 
   q.reflectance.resize(p.reflectance.size());
   for (std::size_t k = 0; k < p.reflectance.size(); ++k) {

@@ -40,18 +40,37 @@ struct ToneMap {
 };
 std::string to_string(const ToneMap& t);  // "exposure 1.25, clamp" for reports
 
+// The display mapping of one channel, step by step (encode_png_srgb applies it to every channel):
+// the curve takes an exposed linear value to [0, 1] (clamp: min(max(x, 0), 1); reinhard:
+// x / (1 + x) for x ≥ 0, 0 below); srgb_encode is the IEC 61966-2-1 transfer function on [0, 1];
+// display_byte rounds the encoded value × 255 to the nearest integer. Exposure must be finite and
+// > 0 and the value not NaN, or std::invalid_argument.
+double apply_tone_curve(double exposed, ToneCurve curve);
+double srgb_encode(double linear);
+std::uint8_t display_byte(double linear, const ToneMap& tone);
+
 // An exposure that maps a high percentile of the image's luminance (ignoring empty pixels) to
 // `white`, so a bake is neither black nor blown out whatever its emission scale.
+// Luminance is Rec. 709 (0.2126 R + 0.7152 G + 0.0722 B); empty means all three channels zero
+// (background texels of an atlas); non-finite pixels are ignored too. The percentile is the nearest
+// rank (the ⌈p·n⌉-th smallest); `white` is reached before the curve. No pixel with a positive
+// percentile luminance: 1.0. percentile outside (0, 1] or white ≤ 0: std::invalid_argument.
 double auto_exposure(const LinearImage& image, double percentile = 0.99, double white = 0.9);
 
 // PNG bytes (8-bit RGB, sRGB chunk), e.g. to embed in a .glb.
+// An empty image (width or height 0) or rgb of the wrong size: std::invalid_argument.
 std::vector<std::uint8_t> encode_png_srgb(const LinearImage& image, const ToneMap& tone);
 
 // Throw std::runtime_error naming the path on any failure; the old file, if any, is untouched.
 void write_png_srgb(const std::filesystem::path& path, const LinearImage& image, const ToneMap& tone);
 void write_exr(const std::filesystem::path& path, const LinearImage& image);  // RGB half, linear
 
-// Readers, for tests and for re-reading a bake.
+// EXR bytes (RGB half, ZIP compression, linear), what write_exr writes. A value that half cannot
+// hold (NaN, or a magnitude that rounds to infinity: ≥ 65520) is refused with std::invalid_argument
+// naming the pixel, rather than written as infinity.
+std::vector<std::uint8_t> encode_exr(const LinearImage& image);
+
+// Readers, for tests and for re-reading a bake. Throw std::runtime_error naming the path.
 LinearImage read_exr(const std::filesystem::path& path);
 struct Srgb8Image {
   int width = 0, height = 0;

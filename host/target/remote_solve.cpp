@@ -46,8 +46,11 @@ SolveMode choose_mode(const protocol::HelloReply& target, std::uint16_t n, std::
                            "' has " + std::to_string(target.arena_bytes) + ": use a larger --patch-size or a bigger board");
 }
 
-RemoteScene::RemoteScene(TargetLink& link, const QuantisedScene& scene, TargetMode mode)
-    : link_(link), scene_(&scene), mode_(choose_mode(link.target(), scene.patch_count, scene.channel_count, mode)) {
+RemoteScene::RemoteScene(TargetLink& link, const QuantisedScene& scene, TargetMode mode, ColumnEncoding encoding)
+    : link_(link),
+      scene_(&scene),
+      mode_(choose_mode(link.target(), scene.patch_count, scene.channel_count, mode)),
+      encoding_(encoding) {
   link_.request(MessageType::begin_scene, payload_of(protocol::BeginScene{scene.patch_count, scene.channel_count, mode_}));
   send_patches();
   if (mode_ == SolveMode::resident)
@@ -80,25 +83,51 @@ void RemoteScene::send_patches() {
   }
 }
 
-Answer RemoteScene::send_column_run(std::uint16_t column, std::uint16_t offset) {
+// One payload of the column from `offset`: zero runs when they take fewer bytes per entry than
+// dense mantissas (then they also hold more entries), else dense.
+std::vector<std::uint8_t> RemoteScene::column_run_payload(std::uint16_t column, std::uint16_t offset,
+                                                          std::uint16_t* count) const {
   const QuantisedScene& q = *scene_;
   const FormFactorColumn f = q.column(column);
-  const std::uint16_t per_run = protocol::mantissas_per_payload(link_.target().max_payload);
-  const auto count = static_cast<std::uint16_t>(std::min<std::uint32_t>(per_run, q.patch_count - offset));
-  std::vector<std::uint8_t> payload(protocol::kColumnRunHeaderBytes + 2u * count);
-  protocol::WireWriter w(payload.data(), payload.size());
-  w.u16(column);
-  w.u8(f.shift);
-  w.u16(offset);
-  w.u16(count);
-  for (std::uint32_t j = offset; j < std::uint32_t{offset} + count; ++j) w.u16(f.mantissa[j]);
-  return link_.request(MessageType::column, payload);
+  const std::uint16_t max_payload = link_.target().max_payload;
+  const auto remaining = static_cast<std::uint16_t>(q.patch_count - offset);
+  protocol::ColumnRun run{column, f.shift, false, offset,
+                          std::min(protocol::mantissas_per_payload(max_payload), remaining)};
+  std::vector<std::uint8_t> payload(max_payload);
+  std::uint8_t* body = payload.data() + protocol::kColumnRunHeaderBytes;
+  std::size_t body_bytes = 2u * run.count;
+  if (encoding_ == ColumnEncoding::smallest) {
+    std::uint16_t covered = 0;
+    const std::size_t bytes = protocol::encode_zero_runs(f.mantissa + offset, remaining, body,
+                                                         max_payload - protocol::kColumnRunHeaderBytes, &covered);
+    if (bytes < 2u * covered) {
+      run.zero_runs = true;
+      run.count = covered;
+      body_bytes = bytes;
+    }
+  }
+  if (!run.zero_runs) {
+    protocol::WireWriter w(body, body_bytes);
+    for (std::uint32_t j = offset; j < std::uint32_t{offset} + run.count; ++j) w.u16(f.mantissa[j]);
+  }
+  protocol::encode(run, payload.data(), protocol::kColumnRunHeaderBytes);
+  payload.resize(protocol::kColumnRunHeaderBytes + body_bytes);
+  *count = run.count;
+  return payload;
 }
 
+Answer RemoteScene::send_column_run(std::uint16_t column, std::uint16_t offset) {
+  std::uint16_t count = 0;
+  return link_.request(MessageType::column, column_run_payload(column, offset, &count));
+}
+
+// Resident: run after run, each starting where the target's count of the column will be.
 void RemoteScene::send_column(std::uint16_t column) {
-  const std::uint16_t per_run = protocol::mantissas_per_payload(link_.target().max_payload);
-  for (std::uint32_t offset = 0; offset < scene_->patch_count; offset += per_run)
-    send_column_run(column, static_cast<std::uint16_t>(offset));
+  for (std::uint32_t offset = 0; offset < scene_->patch_count;) {
+    std::uint16_t count = 0;
+    link_.request(MessageType::column, column_run_payload(column, static_cast<std::uint16_t>(offset), &count));
+    offset += count;  // at least one: a payload holds a record or a mantissa
+  }
 }
 
 FixedSolveResult RemoteScene::solve(const RemoteSolveOptions& options) {
@@ -167,11 +196,11 @@ std::vector<std::uint32_t> RemoteScene::read_results() {
 FixedSolveResult solve_on_target(TargetLink& link, const QuantisedScene& scene, TargetMode mode,
                                  const RemoteSolveOptions& options) {
   try {
-    RemoteScene remote(link, scene, mode);
+    RemoteScene remote(link, scene, mode, options.column_encoding);
     return remote.solve(options);
   } catch (const TargetResetError&) {
     link.handshake();  // a new session: everything the target had is gone, so start over once
-    RemoteScene remote(link, scene, mode);
+    RemoteScene remote(link, scene, mode, options.column_encoding);
     return remote.solve(options);
   }
 }

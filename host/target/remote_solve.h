@@ -13,6 +13,11 @@ namespace radbake {
 
 enum class TargetMode { automatic, resident, streaming };
 
+// How COLUMN runs are sent: `smallest` picks per run between dense mantissas and zero runs
+// (protocol/messages.h), whichever takes fewer bytes an entry; `dense` never uses zero runs (for
+// comparisons: the target stores the same column either way).
+enum class ColumnEncoding { smallest, dense };
+
 // Resident when the matrix fits beside the patches, else streaming, else a runtime_error that
 // names the scene's and the target's sizes. A requested mode that does not fit is refused too.
 protocol::SolveMode choose_mode(const protocol::HelloReply& target, std::uint16_t patches, std::uint8_t channels,
@@ -25,13 +30,15 @@ struct RemoteSolveOptions {
   // Choose each shooter one shot early, so that streaming sends the following column while the
   // target shoots (link and solver overlap). The in-process twin is solve_fixed with lookahead.
   bool lookahead = true;
+  ColumnEncoding column_encoding = ColumnEncoding::smallest;  // solve_on_target's RemoteScene
   std::function<void(const protocol::StatusReply&)> progress;  // after every STATUS
 };
 
 class RemoteScene {
  public:
   // BEGIN_SCENE, PATCHES and (resident) every COLUMN. The link must have done its handshake.
-  RemoteScene(TargetLink& link, const QuantisedScene& scene, TargetMode mode = TargetMode::automatic);
+  RemoteScene(TargetLink& link, const QuantisedScene& scene, TargetMode mode = TargetMode::automatic,
+              ColumnEncoding encoding = ColumnEncoding::smallest);
 
   // SOLVE, then drive it to the end, then READ_RESULT. unshot_lsb and shooters stay empty: the
   // target keeps them.
@@ -48,10 +55,13 @@ class RemoteScene {
   void send_patches();
   void send_column(std::uint16_t column);  // resident: the whole column, run by run
   Answer send_column_run(std::uint16_t column, std::uint16_t offset);
+  // The COLUMN payload of the run from `offset`; *count: the entries it holds.
+  std::vector<std::uint8_t> column_run_payload(std::uint16_t column, std::uint16_t offset, std::uint16_t* count) const;
   std::vector<std::uint32_t> read_results();
   TargetLink& link_;
   const QuantisedScene* scene_;
   protocol::SolveMode mode_;
+  ColumnEncoding encoding_;
   std::uint64_t runs_sent_ahead_ = 0;
 };
 

@@ -15,6 +15,10 @@ std::unique_ptr<Transport> open_device_transport(const TargetSpec& target) {
       throw std::invalid_argument(
           "--target emulator: the emulator is started by its board, not opened as a device");
     }
+    std::unique_ptr<Transport> operator()(const QemuTarget& t) const {
+      throw std::invalid_argument("--target qemu:" + t.board +
+                                  ": a QEMU board is started by its launcher (host/target/qemu_target.h), not opened as a device");
+    }
     std::unique_ptr<Transport> operator()(const SerialTarget& t) const {
       return std::make_unique<SerialTransport>(t);
     }

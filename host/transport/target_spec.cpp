@@ -10,8 +10,8 @@ namespace radbake {
 namespace {
 
 constexpr std::string_view grammar =
-    "expected emulator, serial:DEVICE, tcp:HOST:PORT, usb[:VID:PID[:SERIAL]] or "
-    "hid[:VID:PID[:SERIAL]]";
+    "expected emulator, serial:DEVICE, tcp:HOST:PORT, usb[:VID:PID[:SERIAL]], "
+    "hid[:VID:PID[:SERIAL]] or qemu:BOARD";
 
 // Every message starts with the whole target, then says which part is wrong and why.
 [[noreturn]] void refuse(std::string_view text, const std::string& why) {
@@ -118,6 +118,14 @@ Target parse_usb_like(std::string_view text, std::string_view scheme, std::strin
   return target;
 }
 
+QemuTarget parse_qemu(std::string_view text, std::string_view rest, bool has_colon) {
+  if (!has_colon || rest.empty()) refuse(text, "qemu needs a board, e.g. qemu:m3 or qemu:microbit");
+  for (char c : rest)
+    if (!((c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '-'))
+      refuse(text, "qemu board " + quoted(rest) + " may hold only lowercase letters, digits and '-'");
+  return QemuTarget{std::string(rest)};
+}
+
 }  // namespace
 
 TargetSpec parse_target(std::string_view text) {
@@ -134,6 +142,7 @@ TargetSpec parse_target(std::string_view text) {
   if (scheme == "tcp") return parse_tcp(text, rest);
   if (scheme == "usb") return parse_usb_like<UsbTarget>(text, scheme, rest, has_colon);
   if (scheme == "hid") return parse_usb_like<HidTarget>(text, scheme, rest, has_colon);
+  if (scheme == "qemu") return parse_qemu(text, rest, has_colon);
   refuse(text, "unknown transport " + quoted(scheme) + "; " + std::string(grammar));
 }
 
@@ -153,6 +162,7 @@ std::string format_target(const TargetSpec& spec) {
     }
     std::string operator()(const UsbTarget& t) const { return usb_like("usb", t.id, t.serial); }
     std::string operator()(const HidTarget& t) const { return usb_like("hid", t.id, t.serial); }
+    std::string operator()(const QemuTarget& t) const { return "qemu:" + t.board; }
     static std::string usb_like(const char* scheme, UsbId id, const std::optional<std::string>& serial) {
       return std::string(scheme) + ":" + format_usb_id(id) + (serial ? ":" + *serial : "");
     }

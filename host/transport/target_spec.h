@@ -6,6 +6,8 @@
 //                                ::1 or [::1]), because nothing else is ever a radbake target
 //   usb[:VID:PID[:SERIAL]]       USB bulk (libusb); VID and PID 4 hex digits each
 //   hid[:VID:PID[:SERIAL]]       USB HID reports (hidapi)
+//   qemu:BOARD                   a firmware image under qemu-system-arm, started by the host
+//                                (host/target/qemu_target.h): BOARD names boards/qemu-BOARD
 //
 // usb and hid without VID:PID mean the project's own ID (usb_ids.h). A parse error is a
 // std::invalid_argument whose message quotes the whole target and names the part that is wrong.
@@ -44,7 +46,12 @@ struct HidTarget {
   friend bool operator==(const HidTarget&, const HidTarget&) = default;
 };
 
-using TargetSpec = std::variant<EmulatorTarget, SerialTarget, TcpTarget, UsbTarget, HidTarget>;
+struct QemuTarget {
+  std::string board;  // m3, microbit: lowercase letters, digits and '-'; which exist is the launcher's to say
+  friend bool operator==(const QemuTarget&, const QemuTarget&) = default;
+};
+
+using TargetSpec = std::variant<EmulatorTarget, SerialTarget, TcpTarget, UsbTarget, HidTarget, QemuTarget>;
 
 // Parses and validates one --target value; throws std::invalid_argument.
 TargetSpec parse_target(std::string_view text);

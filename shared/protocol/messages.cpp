@@ -193,21 +193,77 @@ bool decode(const uint8_t* in, size_t size, uint8_t channels, PatchRun* m) {
 }
 
 size_t encode(const ColumnRun& m, uint8_t* out, size_t capacity) {
+  if (m.shift >= kColumnZeroRuns) return 0;  // would read as the flag
   WireWriter w(out, capacity);
   w.u16(m.column);
-  w.u8(m.shift);
+  w.u8(static_cast<uint8_t>(m.shift | (m.zero_runs ? kColumnZeroRuns : 0u)));
   w.u16(m.offset);
   w.u16(m.count);
   return w.ok() ? w.size() : 0;
 }
 
-bool decode(const uint8_t* in, size_t size, ColumnRun* m) {
+bool decode(const uint8_t* in, size_t size, ColumnRun* m, size_t* malformed_at) {
   WireReader r(in, size);
   m->column = r.u16();
-  m->shift = r.u8();
+  const uint8_t shift = r.u8();
+  m->shift = static_cast<uint8_t>(shift & ~kColumnZeroRuns);
+  m->zero_runs = (shift & kColumnZeroRuns) != 0;
   m->offset = r.u16();
   m->count = r.u16();
-  return r.ok() && r.remaining() == static_cast<size_t>(m->count) * 2u;
+  size_t bad = kColumnRunHeaderBytes;
+  bool ok = r.ok();
+  if (ok && !m->zero_runs) {
+    ok = r.remaining() == static_cast<size_t>(m->count) * 2u;
+  } else if (ok) {
+    ZeroRunReader records(in + kColumnRunHeaderBytes, r.remaining(), m->count);
+    ZeroRunRecord record{};
+    while (records.next(&record)) {
+    }
+    ok = records.complete();
+    bad += records.record_offset();
+  }
+  if (!ok && malformed_at != nullptr) *malformed_at = r.ok() ? bad : 0;
+  return ok;
+}
+
+bool ZeroRunReader::next(ZeroRunRecord* record) {
+  if (!ok_ || at_ == size_) return false;
+  const size_t left = size_ - at_;
+  const uint8_t zeros = left >= kZeroRunRecordHeaderBytes ? body_[at_] : 0;
+  const uint8_t literals = left >= kZeroRunRecordHeaderBytes ? body_[at_ + 1] : 0;
+  // Short of a header, empty, past the count, or short of its literals: malformed, and at_ stays
+  // at the record's start so the caller can say where.
+  if (left < kZeroRunRecordHeaderBytes || (zeros == 0 && literals == 0) || entries_ + zeros + literals > count_ ||
+      left - kZeroRunRecordHeaderBytes < 2u * literals) {
+    ok_ = false;
+    return false;
+  }
+  *record = ZeroRunRecord{zeros, literals, body_ + at_ + kZeroRunRecordHeaderBytes};
+  at_ += kZeroRunRecordHeaderBytes + 2u * literals;
+  entries_ += static_cast<uint32_t>(zeros) + literals;
+  return true;
+}
+
+size_t encode_zero_runs(const uint16_t* mantissas, uint16_t available, uint8_t* out, size_t capacity, uint16_t* covered) {
+  size_t at = 0;
+  uint32_t k = 0;
+  while (k < available && capacity - at >= kZeroRunRecordHeaderBytes) {
+    uint32_t zeros = 0;
+    while (k + zeros < available && zeros < kZeroRunMax && mantissas[k + zeros] == 0) ++zeros;
+    const size_t room = (capacity - at - kZeroRunRecordHeaderBytes) / 2u;
+    const uint32_t most = room < kZeroRunMax ? static_cast<uint32_t>(room) : kZeroRunMax;
+    uint32_t literals = 0;
+    while (k + zeros + literals < available && literals < most && mantissas[k + zeros + literals] != 0) ++literals;
+    if (zeros == 0 && literals == 0) break;  // a literal is next and there is no room for it
+    out[at] = static_cast<uint8_t>(zeros);
+    out[at + 1] = static_cast<uint8_t>(literals);
+    WireWriter w(out + at + kZeroRunRecordHeaderBytes, 2u * literals);
+    for (uint32_t l = 0; l < literals; ++l) w.u16(mantissas[k + zeros + l]);
+    at += kZeroRunRecordHeaderBytes + 2u * literals;
+    k += zeros + literals;
+  }
+  *covered = static_cast<uint16_t>(k);
+  return at;
 }
 
 size_t encode(const ResultRun& m, uint8_t* out, size_t capacity) {

@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <vector>
 
 #include "radbake/protocol/crc32.h"
@@ -85,6 +86,29 @@ std::vector<uint8_t> patches(uint16_t first, uint16_t count, uint32_t area = 10,
     w.u32(first + k == 0 ? e : 0);
   }
   return p;
+}
+
+std::vector<uint8_t> column_header(uint16_t index, uint8_t shift, uint16_t offset, uint16_t count, bool zero_runs) {
+  std::vector<uint8_t> p(protocol::kColumnRunHeaderBytes);
+  protocol::encode(protocol::ColumnRun{index, shift, zero_runs, offset, count}, p.data(), p.size());
+  return p;
+}
+
+// A zero-run COLUMN payload with a hand-written body (records as raw bytes).
+std::vector<uint8_t> zero_run_column(uint16_t index, uint8_t shift, uint16_t offset, uint16_t count,
+                                     const std::vector<uint8_t>& body) {
+  std::vector<uint8_t> p = column_header(index, shift, offset, count, true);
+  p.insert(p.end(), body.begin(), body.end());
+  return p;
+}
+
+// The zero-run payload the encoder makes of m[offset..] in one payload of kPayload bytes.
+std::vector<uint8_t> encoded_column(uint16_t index, uint8_t shift, uint16_t offset, const std::vector<uint16_t>& m,
+                                    uint16_t* covered) {
+  std::vector<uint8_t> body(kPayload - protocol::kColumnRunHeaderBytes);
+  body.resize(protocol::encode_zero_runs(m.data() + offset, static_cast<uint16_t>(m.size() - offset), body.data(),
+                                         body.size(), covered));
+  return zero_run_column(index, shift, offset, *covered, body);
 }
 
 std::vector<uint8_t> column(uint16_t index, uint8_t shift, uint16_t offset, std::vector<uint16_t> m) {
@@ -258,6 +282,221 @@ TEST(Session, StreamingWithLookaheadTakesTheFollowingColumnEarlyAndAColumnAfterT
   ASSERT_TRUE(protocol::decode(a.second.data(), a.second.size(), &st));
   EXPECT_EQ(st.state, protocol::TargetState::done);
   EXPECT_EQ(st.shots, 1u);
+}
+
+
+// ---- Zero runs: COLUMN bodies with their zeros as counts ----
+
+// The entries a COLUMN payload stands for, read back with the protocol's own decoder and reader.
+std::vector<uint16_t> entries_of(const uint8_t* payload, size_t size) {
+  protocol::ColumnRun run{};
+  EXPECT_TRUE(protocol::decode(payload, size, &run));
+  std::vector<uint16_t> out;
+  const uint8_t* body = payload + protocol::kColumnRunHeaderBytes;
+  if (!run.zero_runs) {
+    for (uint16_t k = 0; k < run.count; ++k) out.push_back(protocol::load_u16(body + 2 * k));
+    return out;
+  }
+  protocol::ZeroRunReader reader(body, size - protocol::kColumnRunHeaderBytes, run.count);
+  protocol::ZeroRunRecord r{};
+  while (reader.next(&r)) {
+    out.insert(out.end(), r.zeros, 0);
+    for (uint8_t l = 0; l < r.literal_count; ++l) out.push_back(protocol::load_u16(r.literals + 2 * l));
+  }
+  EXPECT_TRUE(reader.complete());
+  return out;
+}
+
+struct Shape {
+  const char* name;
+  std::vector<uint16_t> m;
+};
+
+std::vector<Shape> column_shapes() {
+  std::vector<Shape> shapes{{"all zero", std::vector<uint16_t>(600, 0)}, {"no zero", {}}, {"alternating", {}},
+                            {"long runs", {}}, {"one zero", {0}}, {"one literal", {7}}};
+  for (uint16_t k = 0; k < 600; ++k) shapes[1].m.push_back(static_cast<uint16_t>(k + 1));
+  for (uint16_t k = 0; k < 601; ++k) shapes[2].m.push_back(k % 2 ? 0 : static_cast<uint16_t>(0xFF00 + k % 200));
+  // Runs longer than one record can count, both kinds, and single ones between them.
+  std::vector<uint16_t>& runs = shapes[3].m;
+  runs.insert(runs.end(), 300, 0);
+  for (uint16_t k = 0; k < 300; ++k) runs.push_back(static_cast<uint16_t>(0x100 + k));
+  runs.insert(runs.end(), {0, 9, 0, 0, 5});
+  runs.insert(runs.end(), 256, 0);
+  return shapes;
+}
+
+TEST(ZeroRuns, EncoderAndReaderRoundTripEveryShapeAtEveryPayloadSize) {
+  for (const Shape& shape : column_shapes()) {
+    const auto available = static_cast<uint16_t>(shape.m.size());
+    for (size_t capacity : {size_t{4}, size_t{5}, size_t{6}, size_t{248}, size_t{249}, size_t{4089}}) {
+      std::vector<uint16_t> back;
+      while (back.size() < shape.m.size()) {
+        const auto offset = static_cast<uint16_t>(back.size());
+        std::vector<uint8_t> payload(protocol::kColumnRunHeaderBytes + capacity);
+        uint16_t covered = 0;
+        const size_t bytes = protocol::encode_zero_runs(shape.m.data() + offset, static_cast<uint16_t>(available - offset),
+                                                        payload.data() + protocol::kColumnRunHeaderBytes, capacity, &covered);
+        ASSERT_GE(covered, 1u) << shape.name << " capacity " << capacity;  // 4 bytes hold any one entry
+        ASSERT_LE(bytes, capacity);
+        // It stops early only for want of room: not even a record of zeros, or of one literal, fits.
+        if (offset + covered < available) {
+          EXPECT_LT(capacity - bytes, shape.m[offset + covered] == 0 ? 2u : 4u) << shape.name << " capacity " << capacity;
+        }
+        protocol::encode(protocol::ColumnRun{3, 16, true, offset, covered}, payload.data(), protocol::kColumnRunHeaderBytes);
+        payload.resize(protocol::kColumnRunHeaderBytes + bytes);
+        const std::vector<uint16_t> part = entries_of(payload.data(), payload.size());
+        ASSERT_EQ(part.size(), covered);
+        back.insert(back.end(), part.begin(), part.end());
+      }
+      EXPECT_EQ(back, shape.m) << shape.name << " capacity " << capacity;
+    }
+  }
+}
+
+TEST(ZeroRuns, BodiesTakeTwoBytesARecordAndTwoALiteral) {
+  const std::vector<Shape> shapes = column_shapes();
+  const auto bytes_of_shape = [](const std::vector<uint16_t>& m) {
+    std::vector<uint8_t> out(4096);
+    uint16_t covered = 0;
+    const size_t n = protocol::encode_zero_runs(m.data(), static_cast<uint16_t>(m.size()), out.data(), out.size(), &covered);
+    EXPECT_EQ(covered, m.size());
+    return n;
+  };
+  EXPECT_EQ(bytes_of_shape(shapes[0].m), 2u * 3);            // 600 zeros: records of 255, 255, 90
+  EXPECT_EQ(bytes_of_shape(shapes[1].m), 2u * 600 + 2 * 3);  // 600 literals: three records' headers
+  EXPECT_EQ(bytes_of_shape(shapes[2].m), 2u * 601 + 2);      // x (0 x)…: a record per pair, as dense
+  // 300 zeros + 300 literals: (255, 0) (45, 255) (0, 45); then (1, 1) (2, 1) (256 zeros:) (255, 0) (1, 0).
+  EXPECT_EQ(bytes_of_shape(shapes[3].m), 2u * 7 + 2 * 302);
+  EXPECT_EQ(bytes_of_shape(shapes[4].m), 2u);
+  EXPECT_EQ(bytes_of_shape(shapes[5].m), 4u);
+}
+
+TEST(ZeroRuns, AHeaderWithoutRoomForALiteralCoversOnlyTheZerosBeforeIt) {
+  const std::vector<uint16_t> m{0, 0, 4, 0};
+  uint8_t out[3];
+  uint16_t covered = 99;
+  EXPECT_EQ(protocol::encode_zero_runs(m.data(), 4, out, 3, &covered), 2u);
+  EXPECT_EQ(covered, 2u);
+  EXPECT_EQ(protocol::encode_zero_runs(m.data() + 2, 2, out, 3, &covered), 0u);  // a literal needs 4 bytes
+  EXPECT_EQ(covered, 0u);
+}
+
+// BEGIN_SCENE and every patch, in as many PATCHES as the payload needs.
+void begin_scene(Harness& h, uint16_t n, protocol::SolveMode mode) {
+  ASSERT_EQ(h.ask(MessageType::begin_scene, bytes_of(protocol::BeginScene{n, 1, mode})).first.type,
+            static_cast<uint8_t>(MessageType::ok));
+  const uint16_t per_run = protocol::patches_per_payload(kPayload, 1);
+  for (uint16_t first = 0; first < n; first = static_cast<uint16_t>(first + per_run))
+    ASSERT_EQ(h.ask(MessageType::patches, patches(first, std::min<uint16_t>(per_run, static_cast<uint16_t>(n - first)))).first.type,
+              static_cast<uint8_t>(MessageType::ok));
+}
+
+// Sends a column's runs until the target holds it, zero runs or dense.
+void upload_resident_column(Harness& h, uint16_t index, const std::vector<uint16_t>& m, bool zero_runs) {
+  for (uint16_t offset = 0; offset < m.size();) {
+    uint16_t count = std::min<uint16_t>(protocol::mantissas_per_payload(kPayload), static_cast<uint16_t>(m.size() - offset));
+    const std::vector<uint8_t> payload =
+        zero_runs ? encoded_column(index, 16, offset, m, &count)
+                  : column(index, 16, offset, std::vector<uint16_t>(m.begin() + offset, m.begin() + offset + count));
+    ASSERT_EQ(h.ask(MessageType::column, payload).first.type, static_cast<uint8_t>(MessageType::ok));
+    offset = static_cast<uint16_t>(offset + count);
+  }
+}
+
+TEST(Session, ZeroRunColumnsFillTheResidentMatrixExactlyAsDenseOnes) {
+  constexpr uint16_t n = 40;
+  Harness dense, runs;
+  for (Harness* h : {&dense, &runs}) begin_scene(*h, n, protocol::SolveMode::resident);
+  for (uint16_t i = 0; i < n; ++i) {
+    std::vector<uint16_t> m(n);  // zeros in runs, on the diagonal and alone
+    for (uint16_t j = 0; j < n; ++j) m[j] = (j % 9 < 4 || j == i || j == (i * 7) % n) ? 0 : static_cast<uint16_t>(900 + 13 * j + i);
+    upload_resident_column(dense, i, m, false);
+    upload_resident_column(runs, i, m, true);
+  }
+  ASSERT_EQ(runs.session.columns_loaded, n);
+  EXPECT_TRUE(std::equal(runs.session.mantissas, runs.session.mantissas + n * n, dense.session.mantissas));
+  EXPECT_TRUE(std::equal(runs.session.shifts, runs.session.shifts + n, dense.session.shifts));
+  std::vector<uint8_t> results[2];
+  for (Harness* h : {&dense, &runs}) {
+    ASSERT_EQ(h->ask(MessageType::solve, bytes_of(protocol::SolveRequest{1u << 16, 1000, 0})).first.type,
+              static_cast<uint8_t>(MessageType::status_reply));
+    while (session_poll(h->session, 1)) {
+    }
+    results[h == &runs] = h->ask(MessageType::read_result, bytes_of(protocol::ResultRequest{0, n})).second;
+  }
+  EXPECT_EQ(results[1], results[0]);
+  EXPECT_GT(runs.session.solver.report.shots, 1u);
+}
+
+TEST(Session, StreamingZeroRunsSpanPayloadsAndRunsLongerThanARecordAndAreRetransmittedOnce) {
+  constexpr uint16_t n = 300;
+  Harness h;
+  begin_scene(h, n, protocol::SolveMode::streaming);
+  h.ask(MessageType::solve, bytes_of(protocol::SolveRequest{0x80000000u, 10, 0}));
+  ASSERT_EQ(h.session.state, protocol::TargetState::need_column);
+  std::vector<uint16_t> m(n, 0);
+  for (uint16_t j = 1; j < 4; ++j) m[j] = 100;
+  for (uint16_t j = 264; j < n; ++j) m[j] = static_cast<uint16_t>(j);  // 260 zeros between
+  const uint8_t next = h.session.next_slot;
+  for (uint16_t offset = 0; offset < n;) {
+    uint16_t covered = 0;
+    const std::vector<uint8_t> wire = h.frame(MessageType::column, encoded_column(0, 16, offset, m, &covered), ++h.sequence);
+    const auto first = h.feed(wire);
+    const auto again = h.feed(wire);  // the answer was lost: answered again, stored once
+    ASSERT_EQ(first.size(), 1u);
+    ASSERT_EQ(again.size(), 1u);
+    EXPECT_EQ(again[0].second, first[0].second);
+    protocol::StatusReply st{};
+    ASSERT_TRUE(protocol::decode(first[0].second.data(), first[0].second.size(), &st));
+    offset = static_cast<uint16_t>(offset + covered);
+    EXPECT_EQ(st.shooter_received, offset);
+  }
+  EXPECT_EQ(h.session.state, protocol::TargetState::solving);
+  const uint16_t* slot = h.session.mantissas + next * n;  // n · 2 bytes is 4-aligned: slots are adjacent
+  EXPECT_TRUE(std::equal(m.begin(), m.end(), slot));
+}
+
+TEST(Session, MalformedZeroRunRecordsAreRefusedSayingWhereAndChangeNothing) {
+  Harness h;
+  h.ask(MessageType::begin_scene, bytes_of(protocol::BeginScene{4, 1, protocol::SolveMode::resident}));
+  h.ask(MessageType::patches, patches(0, 4));
+  const size_t body = protocol::kColumnRunHeaderBytes;  // record offsets below are from the body's start
+  struct Case {
+    const char* what;
+    uint8_t shift;
+    uint16_t count;
+    std::vector<uint8_t> records;
+    ErrorCode code;
+    size_t detail;
+  };
+  const Case cases[] = {
+      {"a record header cut short", 16, 4, {2, 1, 0x10, 0x00, 0x01}, ErrorCode::bad_length, body + 4},
+      {"literals missing", 16, 4, {1, 3, 1, 0, 2, 0}, ErrorCode::bad_length, body},
+      {"records past the count", 16, 4, {3, 2, 1, 0, 2, 0}, ErrorCode::bad_length, body},
+      {"records short of the count", 16, 4, {2, 1, 1, 0}, ErrorCode::bad_length, body + 4},
+      {"an empty record", 16, 4, {0, 0, 4, 0}, ErrorCode::bad_length, body},
+      {"a byte after the count", 16, 4, {4, 0, 9}, ErrorCode::bad_length, body + 2},
+      {"a record after the count", 16, 4, {4, 0, 0, 1, 5, 0}, ErrorCode::bad_length, body + 2},
+      {"a dense body under the flag", 16, 4, {1, 0, 2, 0, 3, 0, 4, 0}, ErrorCode::bad_length, body + 4},
+      {"no body at all", 16, 4, {}, ErrorCode::bad_length, body},
+      {"a literal above 1", 8, 4, {1, 1, 0x01, 0x02, 2, 0}, ErrorCode::bad_column, 0},  // 513 > 2^8
+      {"more entries than patches", 16, 5, {5, 0}, ErrorCode::out_of_range, 0},
+  };
+  for (const Case& c : cases) {
+    const protocol::ErrorReply e = h.error_of(h.ask(MessageType::column, zero_run_column(0, c.shift, 0, c.count, c.records)));
+    EXPECT_EQ(e.code, c.code) << c.what;
+    if (c.code == ErrorCode::bad_length) {
+      EXPECT_EQ(e.detail, c.detail) << c.what;
+    }
+    EXPECT_EQ(h.session.columns_loaded, 0) << c.what;  // nothing acted on
+    EXPECT_EQ(h.session.column_offset, 0) << c.what;
+  }
+  // The same column, well formed, after all that: two zeros, a literal, a zero.
+  EXPECT_EQ(h.ask(MessageType::column, zero_run_column(0, 16, 0, 4, {2, 1, 0x34, 0x12, 1, 0})).first.type,
+            static_cast<uint8_t>(MessageType::ok));
+  EXPECT_EQ(h.session.columns_loaded, 1);
+  EXPECT_EQ(std::vector<uint16_t>(h.session.mantissas, h.session.mantissas + 4), (std::vector<uint16_t>{0, 0, 0x1234, 0}));
 }
 
 }  // namespace

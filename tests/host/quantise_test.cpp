@@ -109,5 +109,72 @@ TEST(Quantise, DequantiseGivesTheExactIntegersBack) {
   }
 }
 
+
+// Three patches of equal area, 4-bit factors, every rounding worked by hand (column i holds F_ji;
+// shifts from column_shift: the largest factor still rounding into 4 bits):
+//   column 0: F_10 = 0.5, F_20 = 0.01; shift 4 (0.5·16 = 8):   8, 0.16 → 8, 0   (0.16 < ½: kept down)
+//   column 1: F_01 = F_21 = 0.3; shift 5 (0.3·32 = 9.6):      9.6, 9.6 → 10, 9 (deficit 1.2: one up)
+//   column 2: F_02 = 0.5, F_12 = 0.04375; shift 4:            8, 0.7 → 8, 1    (deficit 0.7: up)
+// In units of A: C = 0.51 + 0.6 + 0.54375 = 1.65375; errors −0.16/16, −0.2/32, +0.3/16 =
+// −0.01, −0.00625, +0.01875, sum +0.0025 (created), absolute 0.035; F_20 = 0.01 quantised to 0;
+// zeros: F_00, F_20, F_11, F_22 of nine.
+TEST(Quantise, TheLossReportOfAHandWorkedProblem) {
+  RadiosityProblem p;
+  p.patch_count = 3;
+  p.channel_count = 1;
+  p.area = {1.0, 1.0, 1.0};
+  p.form_factors = {0.0, 0.3, 0.5,  //
+                    0.5, 0.0, 0.04375,  //
+                    0.01, 0.3, 0.0};
+  p.reflectance = {0.5, 0.5, 0.5};
+  p.emission = {1.0, 0.0, 0.0};
+  const QuantisedScene q = quantise(p, {4, 30});
+  ASSERT_EQ(q.shift, (std::vector<std::uint8_t>{4, 5, 4}));
+  ASSERT_EQ(q.mantissa, (std::vector<std::uint16_t>{0, 8, 0, 10, 0, 9, 8, 1, 0}));
+  const double c = 1.65375;
+  EXPECT_NEAR(q.energy_error_fraction, 0.0025 / c, 1e-12);
+  EXPECT_NEAR(q.energy_error_abs_fraction, 0.035 / c, 1e-12);
+  EXPECT_NEAR(q.zeroed_energy_fraction, 0.01 / c, 1e-12);
+  EXPECT_EQ(q.zero_fraction, 4.0 / 9.0);
+  EXPECT_EQ(q.zeroed_form_factors, 1u);
+  EXPECT_NEAR(q.max_column_energy_error, 0.01875, 1e-12);
+}
+
+// On a larger scene, the report recomputed from the quantised matrix itself.
+TEST(Quantise, TheLossReportAgreesWithTheQuantisedMatrix) {
+  const RadiosityProblem p = closed_reciprocal_scene(60, 0.5, 4);
+  for (int bits : {8, 16}) {
+    const QuantisedScene q = quantise(p, {bits, 30});
+    const int n = p.patch_count;
+    double carried = 0, after = 0, abs_error = 0, zeroed = 0;
+    int zeros = 0;
+    for (int i = 0; i < n; ++i) {
+      double column = 0, column_q = 0;
+      for (int j = 0; j < n; ++j) {
+        column += q.area[j] * p.F(j, i);
+        column_q += q.area[j] * q.form_factor(j, i);
+        if (q.form_factor(j, i) == 0) {
+          ++zeros;
+          zeroed += q.area[j] * p.F(j, i);
+        }
+      }
+      carried += column;
+      after += column_q;
+      abs_error += std::abs(column_q - column);
+    }
+    EXPECT_NEAR(q.energy_error_fraction, (after - carried) / carried, 1e-12) << bits;
+    EXPECT_NEAR(q.energy_error_abs_fraction, abs_error / carried, 1e-12) << bits;
+    EXPECT_NEAR(q.zeroed_energy_fraction, zeroed / carried, 1e-12) << bits;
+    EXPECT_EQ(q.zero_fraction, zeros / static_cast<double>(n * n)) << bits;
+    EXPECT_GE(q.energy_error_abs_fraction, std::abs(q.energy_error_fraction));
+    // A fifth of the pairs are hidden, and the diagonal: at least that many zeros.
+    EXPECT_GT(q.zero_fraction, 0.15) << bits;
+  }
+  // Fewer bits: more entries lost to zero, and more energy with them.
+  const QuantisedScene q8 = quantise(p, {8, 30}), q16 = quantise(p, {16, 30});
+  EXPECT_GT(q8.zero_fraction, q16.zero_fraction);
+  EXPECT_GT(q8.zeroed_energy_fraction, q16.zeroed_energy_fraction);
+}
+
 }  // namespace
 }  // namespace radbake

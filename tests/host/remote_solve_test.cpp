@@ -8,6 +8,8 @@
 #include <chrono>
 
 #include "fixed/fixed_solve.h"
+#include "formfactor/raycast/raycast.h"
+#include "radbake/protocol/cobs.h"
 #include "scenes/analytic_scenes.h"
 #include "support/faulty_transport.h"
 #include "target/emulator_transport.h"
@@ -222,6 +224,105 @@ TEST(RemoteSolve, AMaterialChangeOnAResidentTargetSendsNoFormFactors) {
   EXPECT_EQ(link.stats().bytes_by_request.at(protocol::MessageType::column), column_bytes);
   EXPECT_EQ(link.stats().bytes_by_request.at(protocol::MessageType::patches), 2 * patch_bytes);
   EXPECT_GE(column_bytes, 50u * 50u * 2u);  // the matrix, which the re-solve did not send again
+}
+
+
+// An occluded scene from real form factors: two facing unit plates at distance 1, each cut into
+// k × k patches, a square occluder of half their side midway. Half of every column is 0 (its own
+// plate, in one run of k² entries) and pairs behind the occluder's middle are hidden.
+RadiosityProblem occluded_plates(int k) {
+  FormFactorScene scene;
+  const auto square = [](double x0, double y0, double side, double z, bool up) {
+    PatchPolygon p;
+    p.vertices = {{x0, y0, z}, {x0 + side, y0, z}, {x0 + side, y0 + side, z}, {x0, y0 + side, z}};
+    if (!up) std::swap(p.vertices[1], p.vertices[3]);
+    p.normal = {0, 0, up ? 1.0 : -1.0};
+    p.centroid = {x0 + side / 2, y0 + side / 2, z};
+    p.area = side * side;
+    return p;
+  };
+  for (const bool floor : {true, false})
+    for (int a = 0; a < k; ++a)
+      for (int b = 0; b < k; ++b) scene.patches.push_back(square(a / double(k), b / double(k), 1.0 / k, floor ? 0.0 : 1.0, floor));
+  scene.occluders.push_back(square(0.25, 0.25, 0.5, 0.5, true));
+  formfactor::RaycastOptions options;
+  options.samples_per_pair = 4;
+  const FormFactorMatrix f = formfactor::raycast_form_factors(scene, options);
+  RadiosityProblem p;
+  p.patch_count = f.patch_count;
+  p.form_factors = f.values;
+  for (const PatchPolygon& patch : scene.patches) p.area.push_back(patch.area);
+  p.reflectance.assign(p.area.size(), 0.6);
+  p.emission.assign(p.area.size(), 0.0);
+  p.emission[0] = 1.0;
+  p.validate();
+  return p;
+}
+
+TEST(RemoteSolve, ZeroRunsGiveTheBitIdenticalSolveOfAnOccludedScene) {
+  const RadiosityProblem p = occluded_plates(8);
+  for (int bits : {16, 8}) {
+    const QuantisedScene q = quantise(p, {bits, 30});
+    ASSERT_GT(q.zero_fraction, 0.5) << bits;  // its own plate, and hidden pairs
+    const FixedSolveResult local = in_process(q);
+    for (const char* profile : {"264k", "16k"}) {
+      for (ColumnEncoding encoding : {ColumnEncoding::smallest, ColumnEncoding::dense}) {
+        EmulatorTransport emulator({"--profile", profile});
+        TargetLink link(emulator);
+        link.handshake();
+        RemoteScene remote(link, q, TargetMode::automatic, encoding);
+        expect_identical(remote.solve(limits()), local);
+      }
+    }
+  }
+}
+
+// Column bytes of a resident upload, and the frames it took in all.
+struct Upload {
+  std::uint64_t column_bytes;
+  std::uint64_t frames;
+};
+
+Upload upload(const QuantisedScene& q, ColumnEncoding encoding) {
+  EmulatorTransport emulator({"--profile", "264k"});
+  TargetLink link(emulator);
+  link.handshake();
+  RemoteScene remote(link, q, TargetMode::resident, encoding);
+  return {link.stats().bytes_by_request.at(protocol::MessageType::column), link.stats().frames_sent};
+}
+
+// What the zeros must save at least, column by column (each column one COLUMN run here: 128
+// entries, well within a 4096-byte payload): 2 bytes for every zero, less one 2-byte record header
+// for every run of zeros and one for the column's start, and less the most that COBS can add to a
+// frame of the dense run's size; a column whose zeros cannot pay for their records goes dense and
+// saves nothing. Nothing here comes from the encoder.
+TEST(RemoteSolve, ZeroRunsCutTheBytesOfAnOccludedUploadByWhatItsZerosImply) {
+  const RadiosityProblem p = occluded_plates(8);
+  for (int bits : {16, 8}) {
+    const QuantisedScene q = quantise(p, {bits, 30});
+    const int n = q.patch_count;
+    const std::size_t dense_frame = protocol::kFrameOverhead + protocol::kColumnRunHeaderBytes + 2u * n;
+    const std::size_t cobs_slack = protocol::cobs_max_encoded(dense_frame) - (dense_frame + 1);
+    double implied = 0;
+    std::uint64_t zeros = 0;
+    for (int i = 0; i < n; ++i) {
+      const FormFactorColumn c = q.column(static_cast<std::uint16_t>(i));
+      std::int64_t column_zeros = 0, runs = 0;
+      for (int j = 0; j < n; ++j) {
+        if (c.mantissa[j] != 0) continue;
+        ++column_zeros;
+        if (j == 0 || c.mantissa[j - 1] != 0) ++runs;
+      }
+      zeros += static_cast<std::uint64_t>(column_zeros);
+      implied += static_cast<double>(std::max<std::int64_t>(0, 2 * column_zeros - 2 * (runs + 1))) - static_cast<double>(cobs_slack);
+    }
+    ASSERT_EQ(static_cast<double>(zeros), q.zero_fraction * n * n);
+    // Long runs: their records cost less than half of what their zeros save, so this test has teeth.
+    ASSERT_GT(implied, static_cast<double>(zeros)) << bits;
+    const Upload dense = upload(q, ColumnEncoding::dense), runs = upload(q, ColumnEncoding::smallest);
+    EXPECT_EQ(runs.frames, dense.frames) << bits;  // one run a column either way
+    EXPECT_GE(static_cast<double>(dense.column_bytes) - static_cast<double>(runs.column_bytes), implied) << bits;
+  }
 }
 
 }  // namespace

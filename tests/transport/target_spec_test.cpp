@@ -56,9 +56,15 @@ TEST(TargetSpec, ParsesVidPidAndSerial) {
   EXPECT_EQ(parse_target("hid:1209:0002:E6614C:3"), TargetSpec(HidTarget{{0x1209, 0x0002}, "E6614C:3"}));
 }
 
+TEST(TargetSpec, ParsesQemuBoards) {
+  EXPECT_EQ(parse_target("qemu:m3"), TargetSpec(QemuTarget{"m3"}));
+  EXPECT_EQ(parse_target("qemu:microbit"), TargetSpec(QemuTarget{"microbit"}));
+  EXPECT_EQ(parse_target("qemu:m3-v2"), TargetSpec(QemuTarget{"m3-v2"}));
+}
+
 TEST(TargetSpec, FormatIsCanonicalAndReadsBack) {
   for (const char* text : {"emulator", "serial:/dev/ttyUSB0", "tcp:127.0.0.1:5555", "tcp:[::1]:7000",
-                           "usb:1209:0002", "usb:cafe:beef:AB12", "hid:1209:0002:X-1"}) {
+                           "usb:1209:0002", "usb:cafe:beef:AB12", "hid:1209:0002:X-1", "qemu:microbit"}) {
     EXPECT_EQ(format_target(parse_target(text)), text);
   }
   EXPECT_EQ(format_target(parse_target("usb")), "usb:1209:0002");
@@ -125,7 +131,11 @@ INSTANTIATE_TEST_SUITE_P(
         BadTarget{"usb:1209:0002:", "serial number after the PID is empty"},
         BadTarget{"hid:1209:0002:A B", "serial number 'A B' has a character that is not printable"},
         BadTarget{"hid:x:0002", "VID 'x' is not 4 hex digits"},
-        BadTarget{"hid:1209:zz", "PID 'zz' is not 4 hex digits"}),
+        BadTarget{"hid:1209:zz", "PID 'zz' is not 4 hex digits"},
+        BadTarget{"qemu", "qemu needs a board"},
+        BadTarget{"qemu:", "qemu needs a board"},
+        BadTarget{"qemu:M3", "qemu board 'M3' may hold only lowercase letters"},
+        BadTarget{"qemu:m3:fast", "qemu board 'm3:fast' may hold only"}),
     case_name);
 
 }  // namespace

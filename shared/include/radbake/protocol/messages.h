@@ -7,9 +7,10 @@
 //   HELLO          → HELLO_REPLY   versions, build, name, capacity, frame size, link, session id
 //   BEGIN_SCENE    → OK            patch count, channels, resident or streaming
 //   PATCHES        → OK            a run of patches in order: area, reflectance, emission
-//   COLUMN         → OK | STATUS   a run of one column's mantissas in order. Resident (OK): any
-//                                  time before SOLVE, columns in order. Streaming (STATUS): the
-//                                  next shooter's column, or with lookahead the following one's
+//   COLUMN         → OK | STATUS   a run of one column's mantissas in order, dense or with its
+//                                  zeros as counts. Resident (OK): any time before SOLVE, columns
+//                                  in order. Streaming (STATUS): the next shooter's column, or with
+//                                  lookahead the following one's
 //   SOLVE          → STATUS        start (or restart after new PATCHES) with tolerance and shot limit
 //   STATUS         → STATUS        progress: state, shooter wanted, shots, powers, saturations
 //   READ_RESULT    → RESULT        a run of radiosity values
@@ -21,7 +22,8 @@
 
 namespace radbake::protocol {
 
-inline constexpr uint16_t kProtocolVersion = 1;
+// 2: COLUMN runs may carry their zeros as counts (kColumnZeroRuns).
+inline constexpr uint16_t kProtocolVersion = 2;
 inline constexpr size_t kTargetNameBytes = 16;
 inline constexpr uint16_t kNoPatch = 0xFFFF;  // "none" where a patch index is expected
 
@@ -47,7 +49,7 @@ enum class ErrorCode : uint8_t {
   bad_cobs = 1,
   too_long,
   bad_crc,
-  bad_length,     // the payload's size is wrong for its type
+  bad_length,     // the payload's size is wrong for its type (COLUMN: detail, the offset where it goes wrong)
   unknown_type,
   wrong_session,  // detail: none; `value` carries the target's session (it reset)
   bad_version,    // value: the target's protocol version
@@ -92,14 +94,60 @@ struct PatchRun {
 };
 constexpr size_t patch_record_bytes(uint8_t channels) { return 4u + 6u * channels; }
 
-// COLUMN: column, shift, offset, count, then count mantissas u16.
+// COLUMN: column u16, shift u8 (the top bit: kColumnZeroRuns), offset u16, count u16, then the
+// run's count entries, from offset on, in one of two bodies:
+//  - dense: count mantissas u16;
+//  - zero runs: records of u8 zeros, u8 literals, then that many mantissas u16, standing for
+//    `zeros` entries of 0 followed by the literals. The records cover exactly count entries and
+//    none is empty (0, 0), so a body has one reading and every record moves it forward.
+// A room with blocks has about half its factors exactly 0 (hidden and coplanar pairs, and more at
+// 8 bits); zero runs send each run of them in two bytes instead of two bytes an entry. The host
+// chooses per run; the target stores both into the same dense column. Measured on that box (534
+// patches, 16-bit factors, 48% zeros): these records take 0.56 of the dense bytes, a bitmap of the
+// nonzero entries plus their mantissas 0.59, variable-length counts no less than u8 ones.
 struct ColumnRun {
   uint16_t column;
-  uint8_t shift;
+  uint8_t shift;   // 0..kColumnShiftMax: seven bits on the wire
+  bool zero_runs;  // the body is zero-run records, else dense
   uint16_t offset;
   uint16_t count;
 };
 inline constexpr size_t kColumnRunHeaderBytes = 7;
+inline constexpr uint8_t kColumnZeroRuns = 0x80;
+inline constexpr size_t kZeroRunRecordHeaderBytes = 2;
+inline constexpr uint8_t kZeroRunMax = 0xFF;  // zeros, or literals, in one record
+
+struct ZeroRunRecord {
+  uint8_t zeros;
+  uint8_t literal_count;
+  const uint8_t* literals;  // literal_count mantissas, u16 little-endian
+};
+
+// Reads a zero-run body one record at a time, checking each before handing it out: never past
+// the body's end, never past `count` entries, never an empty record.
+class ZeroRunReader {
+ public:
+  ZeroRunReader(const uint8_t* body, size_t size, uint16_t count) : body_(body), size_(size), count_(count) {}
+  // The next record; false at the end of the body or at a malformed record (then complete() is
+  // false and record_offset() says where it starts).
+  bool next(ZeroRunRecord* record);
+  // The body ended exactly where its count did, and nothing malformed was met.
+  bool complete() const { return ok_ && at_ == size_ && entries_ == count_; }
+  size_t record_offset() const { return at_; }  // bytes from the body's start
+
+ private:
+  const uint8_t* body_;
+  size_t size_;
+  uint16_t count_;
+  size_t at_ = 0;
+  uint32_t entries_ = 0;
+  bool ok_ = true;
+};
+
+// Encodes mantissas[0, available) as zero-run records into out, as many entries as `capacity`
+// bytes hold (records whole, never cut). Returns the bytes written and sets *covered to the
+// entries they stand for.
+size_t encode_zero_runs(const uint16_t* mantissas, uint16_t available, uint8_t* out, size_t capacity, uint16_t* covered);
 
 struct SolveRequest {
   uint32_t tolerance_q32;
@@ -166,7 +214,10 @@ bool decode_hello(const uint8_t* in, size_t size, uint16_t* protocol_version);
 size_t encode(const PatchRun& m, uint8_t* out, size_t capacity);
 bool decode(const uint8_t* in, size_t size, uint8_t channels, PatchRun* m);
 size_t encode(const ColumnRun& m, uint8_t* out, size_t capacity);
-bool decode(const uint8_t* in, size_t size, ColumnRun* m);
+// Checks the body too: dense, exactly count mantissas; zero runs, records covering exactly count
+// entries (a ZeroRunReader reaches complete()). On failure, *malformed_at (if given) is the
+// payload offset where it stops making sense: the body's start, or the bad record's.
+bool decode(const uint8_t* in, size_t size, ColumnRun* m, size_t* malformed_at = nullptr);
 size_t encode(const ResultRun& m, uint8_t* out, size_t capacity);
 bool decode(const uint8_t* in, size_t size, ResultRun* m);
 
@@ -174,6 +225,7 @@ bool decode(const uint8_t* in, size_t size, ResultRun* m);
 constexpr uint16_t patches_per_payload(size_t max_payload, uint8_t channels) {
   return static_cast<uint16_t>((max_payload - 4) / patch_record_bytes(channels));
 }
+// (Dense: a zero-run run may hold more.)
 constexpr uint16_t mantissas_per_payload(size_t max_payload) {
   return static_cast<uint16_t>((max_payload - kColumnRunHeaderBytes) / 2);
 }

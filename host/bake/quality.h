@@ -1,0 +1,31 @@
+// The bake's presets: each names one trade between time and accuracy. Flags override any part.
+// The numbers are a starting point measured on the shipped Cornell box; `radbake bench` (issue 7)
+// is where they are chosen from the measured error/time front.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <string_view>
+
+#include "formfactor/method.h"
+
+namespace radbake::bake {
+
+enum class Quality { draft, normal, high };
+
+// Throws std::invalid_argument naming the value and the choices.
+Quality parse_quality(std::string_view text);
+const char* to_string(Quality quality);
+
+struct BakeSettings {
+  double patches_per_extent = 16;  // patch size = scene extent / this
+  FormFactorMethod form_factors;
+  int form_factor_bits = 16;
+  double tolerance = 1e-4;  // unshot fraction of the emitted power at which the solve stops
+  std::uint32_t max_shots = 2'000'000;
+  double lightmap_texels_per_patch = 4;  // across one patch edge
+};
+
+BakeSettings preset(Quality quality);
+
+}  // namespace radbake::bake

@@ -1,0 +1,242 @@
+// The bake end to end on the emulator: what lands in the folder, the stage rule in its three cases,
+// the in-process material change on a resident target, and failures that must leave an earlier
+// bake as it was.
+#include "bake/baker.h"
+
+#include <fstream>
+#include <sstream>
+
+#include <gtest/gtest.h>
+
+#include "bake/bake_state.h"
+#include "bake/solve_problem.h"
+#include "fixed/fixed_solve.h"
+#include "formfactor/from_mesh.h"
+#include "formfactor/method.h"
+#include "scene/load_scene.h"
+#include "target/qemu_target.h"
+#include "test_support.h"
+
+namespace radbake::bake {
+namespace {
+
+using scene::testing::fresh_temp_dir;
+using scene::testing::project_scene;
+
+std::string read_text(const std::filesystem::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// The project's Cornell box, coarse (153 patches) and with few rays, so a bake takes a second.
+BakeOptions small_bake(const std::filesystem::path& out, const std::filesystem::path& cache) {
+  BakeOptions o;
+  o.scene = project_scene("cornell-box.obj");
+  o.out = out;
+  o.patch_size = 140;
+  o.ff_samples = 4;
+  o.cache_dir = cache;
+  return o;
+}
+
+std::vector<std::string> names(const nlohmann::json& list) {
+  std::vector<std::string> v;
+  for (const auto& s : list) v.push_back(s.get<std::string>());
+  return v;
+}
+
+// The Cornell box in `dir` with its red wall reflecting `red`: called again on the same folder, the
+// materials change and the geometry does not.
+std::filesystem::path cornell_with_red(const std::filesystem::path& dir, const std::string& red) {
+  std::filesystem::create_directories(dir);
+  if (!std::filesystem::exists(dir / "cornell-box.obj"))
+    std::filesystem::copy_file(project_scene("cornell-box.obj"), dir / "cornell-box.obj");
+  std::string mtl = read_text(project_scene("cornell-box.mtl"));
+  const std::string old_red = "Kd 0.63 0.065 0.05";
+  const std::size_t at = mtl.find(old_red);
+  EXPECT_NE(at, std::string::npos);
+  mtl.replace(at, old_red.size(), "Kd " + red);
+  scene::testing::write_file(dir, "cornell-box.mtl", mtl);
+  return dir / "cornell-box.obj";
+}
+
+// The radiosity a bake left in its folder's state, per patch.
+std::vector<glm::dvec3> radiosity_of(const std::filesystem::path& out) {
+  std::optional<BakeState> s = read_bake_state(out);
+  if (!s) {
+    ADD_FAILURE() << "no bake state in " << out;
+    return {};
+  }
+  return std::move(s->radiosity);
+}
+
+double total_red(const std::filesystem::path& out) {
+  double sum = 0;
+  for (const glm::dvec3& b : radiosity_of(out)) sum += b.x;
+  return sum;
+}
+
+TEST(Bake, WritesTheTablesAndMatchesTheInProcessFirmwareBitForBit) {
+  const auto dir = fresh_temp_dir();
+  const BakeOptions o = small_bake(dir / "out", dir / "cache");
+  const BakeResult r = Baker().bake(o);
+  EXPECT_EQ(names(r.report["stages_ran"]),
+            (std::vector<std::string>{"load", "mesh", "form_factors", "quantise", "solve", "display"}));
+
+  // The same inputs solved by the firmware core in this process: the emulator runs the same code.
+  const scene::LoadResult loaded = scene::load_scene(o.scene);
+  const scene::PatchMesh mesh = scene::mesh_scene(loaded.scene, {*o.patch_size});
+  FormFactorMethod m;
+  m.samples = *o.ff_samples;
+  const FormFactorMatrix f = compute_form_factors(form_factor_scene(mesh), m);
+  std::vector<int> all(mesh.patches.size());
+  for (std::size_t k = 0; k < all.size(); ++k) all[k] = static_cast<int>(k);
+  const RadiosityProblem problem = solve_problem(loaded.scene, mesh, f, all);
+  FixedSolveOptions fo;
+  fo.tolerance = preset(Quality::normal).tolerance;
+  fo.lookahead = true;
+  const FixedSolveResult expected = solve_fixed(quantise(problem, {16, kRadiosityBoundBitsMax}), fo);
+  const std::vector<glm::dvec3> want = patch_radiosity(loaded.scene, mesh, all, 3, expected.radiosity);
+
+  const std::vector<glm::dvec3> got = radiosity_of(o.out);
+  ASSERT_EQ(got.size(), want.size());
+  for (std::size_t k = 0; k < want.size(); ++k) EXPECT_EQ(got[k], want[k]) << "patch " << k;
+  EXPECT_EQ(r.report["solve"]["shots"].get<std::uint32_t>(), expected.report.shots);
+
+  // patches.csv: the header the issue names, one row per patch, the light's emission on its rows.
+  std::ifstream csv(o.out / "patches.csv");
+  std::string header, line;
+  std::getline(csv, header);
+  EXPECT_EQ(header,
+            "id,surface,area,cx,cy,cz,nx,ny,nz,emission_r,emission_g,emission_b,reflectance_r,reflectance_g,reflectance_b,"
+            "radiosity_r,radiosity_g,radiosity_b");
+  std::size_t rows = 0, lit_rows = 0;
+  while (std::getline(csv, line)) {
+    ++rows;
+    if (line.find(",17,12,4,") != std::string::npos) ++lit_rows;
+  }
+  EXPECT_EQ(rows, mesh.patches.size());
+  EXPECT_GT(lit_rows, 0u);
+  EXPECT_TRUE(std::filesystem::exists(o.out / "report.json"));
+}
+
+TEST(Bake, AViewChangeRunsOnlyTheDisplay) {
+  const auto dir = fresh_temp_dir();
+  BakeOptions o = small_bake(dir / "out", dir / "cache");
+  Baker().bake(o);
+  const std::vector<glm::dvec3> first = radiosity_of(o.out);
+  o.camera = "278,273,-800,278,273,0,0,1,0,39";
+  const BakeResult r = Baker().bake(o);
+  EXPECT_EQ(names(r.report["stages_ran"]), (std::vector<std::string>{"load", "mesh", "display"}));
+  EXPECT_EQ(names(r.report["stages_reused"]), (std::vector<std::string>{"form_factors", "quantise", "solve"}));
+  EXPECT_EQ(radiosity_of(o.out), first);
+  EXPECT_TRUE(r.report.contains("solve"));  // carried over from the bake that solved
+}
+
+TEST(Bake, AMaterialChangeSolvesAgainWithTheCachedFormFactors) {
+  const auto dir = fresh_temp_dir();
+  BakeOptions o = small_bake(dir / "out", dir / "cache");
+  o.scene = cornell_with_red(dir / "scene", "0.63 0.065 0.05");
+  const BakeResult first = Baker().bake(o);
+  const double red_before = total_red(o.out);
+  cornell_with_red(dir / "scene", "0.2 0.065 0.05");
+  const BakeResult second = Baker().bake(o);
+  EXPECT_EQ(names(second.report["stages_ran"]), (std::vector<std::string>{"load", "mesh", "quantise", "solve", "display"}));
+  EXPECT_EQ(second.report["form_factors"]["cache"], "hit");
+  EXPECT_EQ(second.report["form_factors"]["key"], first.report["form_factors"]["key"]);
+  EXPECT_LT(total_red(o.out), red_before);  // a darker red wall reflects less red
+}
+
+TEST(Bake, AGeometryChangeRunsEverything) {
+  const auto dir = fresh_temp_dir();
+  BakeOptions o = small_bake(dir / "out", dir / "cache");
+  Baker().bake(o);
+  o.patch_size = 180;
+  const BakeResult r = Baker().bake(o);
+  EXPECT_EQ(names(r.report["stages_ran"]),
+            (std::vector<std::string>{"load", "mesh", "form_factors", "quantise", "solve", "display"}));
+  EXPECT_EQ(r.report["form_factors"]["cache"], "miss");
+}
+
+TEST(Bake, AKeptBakerChangesMaterialsOnAResidentTargetWithoutResendingFormFactors) {
+  const auto dir = fresh_temp_dir();
+  BakeOptions o = small_bake(dir / "out", dir / "cache");
+  o.scene = cornell_with_red(dir / "scene", "0.63 0.065 0.05");
+  o.mode = TargetMode::resident;
+  Baker baker;
+  const BakeResult first = baker.bake(o);
+  ASSERT_EQ(first.report["target"]["mode"], "resident");
+  cornell_with_red(dir / "scene", "0.2 0.065 0.05");
+  const BakeResult second = baker.bake(o);
+  EXPECT_EQ(second.report["target"]["form_factors_resent"], false);
+  // The second upload sent no column, only new patches (materials).
+  EXPECT_GT(first.report["link"]["bytes_sent_by_request"].value("column", 0), 0);
+  EXPECT_EQ(second.report["link"]["bytes_sent_by_request"].value("column", 0), 0);
+  EXPECT_GT(second.report["link"]["bytes_sent_by_request"].value("patches", 0), 0);
+  // And the answer is the one a fresh target, sent everything, gives.
+  o.out = dir / "fresh";
+  Baker().bake(o);
+  EXPECT_EQ(radiosity_of(dir / "out"), radiosity_of(dir / "fresh"));
+}
+
+TEST(Bake, AFailedBakeLeavesTheEarlierResultAsItWas) {
+  const auto dir = fresh_temp_dir();
+  BakeOptions o = small_bake(dir / "out", dir / "cache");
+  Baker().bake(o);
+  const std::string report = read_text(o.out / "report.json"), table = read_text(o.out / "patches.csv");
+  o.patch_size = 180;                  // new geometry: everything would run...
+  o.target = "tcp:127.0.0.1:1";        // ...but the target is not there
+  EXPECT_THROW(Baker().bake(o), std::exception);
+  EXPECT_EQ(read_text(o.out / "report.json"), report);
+  EXPECT_EQ(read_text(o.out / "patches.csv"), table);
+  for (const auto& e : std::filesystem::directory_iterator(dir))  // no staging folder left behind
+    EXPECT_EQ(e.path().filename().string().find(".out.staging-"), std::string::npos) << e.path();
+}
+
+TEST(Bake, BadInputIsRefusedWithItsName) {
+  const auto dir = fresh_temp_dir();
+  BakeOptions o = small_bake(dir / "out", dir / "cache");
+  o.scene = dir / "missing.obj";
+  try {
+    Baker().bake(o);
+    ADD_FAILURE() << "a missing scene was baked";
+  } catch (const std::exception& e) {
+    EXPECT_NE(std::string(e.what()).find("missing.obj"), std::string::npos) << e.what();
+  }
+  o = small_bake(dir / "file" / "out", dir / "cache");  // the parent is a file, not a folder
+  scene::testing::write_file(dir, "file", "x");
+  try {
+    Baker().bake(o);
+    ADD_FAILURE() << "an output under a file was accepted";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("file"), std::string::npos) << e.what();
+  }
+  o = small_bake(dir / "out", dir / "cache");
+  o.target = "bluetooth:7";
+  EXPECT_THROW(Baker().bake(o), std::invalid_argument);
+  EXPECT_THROW(parse_quality("ultra"), std::invalid_argument);
+  EXPECT_FALSE(std::filesystem::exists(dir / "out"));  // nothing was created by the failures
+}
+
+// The real Cortex-M3 image under QEMU bakes what the emulator board with the same memory bakes, to
+// the bit (scripts/test builds the images first; elsewhere the test says why it cannot run).
+TEST(Bake, OnTheQemuCortexM3ImageMatchesTheEmulatorBitForBit) {
+  if (!std::filesystem::exists(qemu_image_path(*find_qemu_board("m3"))))
+    GTEST_SKIP() << "no Cortex-M3 image at " << qemu_image_path(*find_qemu_board("m3")) << " (cmake --preset qemu-m3 && cmake --build build/qemu-m3)";
+  const auto dir = fresh_temp_dir();
+  BakeOptions o = small_bake(dir / "qemu", dir / "cache");
+  o.patch_size = 180;  // 92 patches: resident in the M3's 56 KiB arena
+  o.target = "qemu:m3";
+  const BakeResult on_qemu = Baker().bake(o);
+  EXPECT_EQ(on_qemu.report["target"]["mode"], "resident");
+  o.out = dir / "emulator";
+  o.target = "emulator";
+  o.emulator_args = {"--profile", "64k"};
+  Baker().bake(o);
+  EXPECT_EQ(radiosity_of(dir / "qemu"), radiosity_of(dir / "emulator"));
+}
+
+}  // namespace
+}  // namespace radbake::bake
