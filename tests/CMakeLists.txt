@@ -116,3 +116,5 @@ foreach(case
   set_tests_properties(cli_bake_names_the_problem_of_${name} PROPERTIES PASS_REGULAR_EXPRESSION "${says}")
 endforeach()
 add_subdirectory(qemu)
+add_subdirectory(stability)
+add_subdirectory(usb)

@@ -5,10 +5,11 @@
 #include <stddef.h>
 #include <stdint.h>
 
+#include "version.h"  // the firmware version every board reports
+
 namespace radbake::emulator {
 
 inline constexpr const char* kTargetName = "emulator";
-inline constexpr uint8_t kFirmwareMajor = 0, kFirmwareMinor = 1, kFirmwarePatch = 0;
 
 // The largest arena any profile uses, and the largest payload of one frame.
 inline constexpr size_t kArenaBytesMax = 240 * 1024;

@@ -144,8 +144,8 @@ int main(int argc, char** argv) {
   const Options options = parse(argc, argv);
   Link link = open_link(options.link);
 
-  const fw::SessionIdentity identity{emulator::kTargetName, emulator::kFirmwareMajor, emulator::kFirmwareMinor,
-                                     emulator::kFirmwarePatch, RADBAKE_BUILD_ID,
+  const fw::SessionIdentity identity{emulator::kTargetName, fw::kFirmwareMajor, fw::kFirmwareMinor,
+                                     fw::kFirmwarePatch, RADBAKE_BUILD_ID,
                                      options.link == "pty" ? protocol::LinkKind::uart : protocol::LinkKind::byte_stream,
                                      boot_session(options.session)};
   const fw::SessionMemory memory{g_arena, options.profile.arena_bytes, g_receive, g_scratch, g_answer,

@@ -93,8 +93,8 @@ extern "C" [[noreturn]] void radbake_board_main() {
   const bool counting = board::g_boot_parameters.report_counts == 1;
   if (counting) report_calibration();
 
-  const fw::SessionIdentity identity{board::kTargetName, board::kFirmwareMajor, board::kFirmwareMinor,
-                                     board::kFirmwarePatch, RADBAKE_BUILD_ID, protocol::LinkKind::uart,
+  const fw::SessionIdentity identity{board::kTargetName, fw::kFirmwareMajor, fw::kFirmwareMinor,
+                                     fw::kFirmwarePatch, RADBAKE_BUILD_ID, protocol::LinkKind::uart,
                                      boot_session()};
   const fw::SessionMemory memory{g_arena, sizeof g_arena, g_receive, g_scratch, g_answer, board::kMaxPayload};
   fw::session_init(g_session, identity, memory, fw::LinkWriter{nullptr, radbake_board_link_write});

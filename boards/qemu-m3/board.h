@@ -10,10 +10,11 @@
 #include <stddef.h>
 #include <stdint.h>
 
+#include "version.h"  // the firmware version every board reports
+
 namespace radbake::board {
 
 inline constexpr const char* kTargetName = "qemu-m3";
-inline constexpr uint8_t kFirmwareMajor = 0, kFirmwareMinor = 1, kFirmwarePatch = 0;
 
 // 64 KiB of RAM: 56 KiB of arena, three frame buffers of about 1 KiB, the session, the stack
 // (linker script) and the boot parameters.

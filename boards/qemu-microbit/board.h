@@ -9,10 +9,11 @@
 #include <stddef.h>
 #include <stdint.h>
 
+#include "version.h"  // the firmware version every board reports
+
 namespace radbake::board {
 
 inline constexpr const char* kTargetName = "qemu-microbit";
-inline constexpr uint8_t kFirmwareMajor = 0, kFirmwareMinor = 1, kFirmwarePatch = 0;
 
 // 16 KiB of RAM: 12 KiB of arena, three frame buffers of about 530 bytes, the session, the
 // stack (linker script) and the boot parameters.

@@ -12,6 +12,7 @@
 #include "bake/target_connection.h"
 #include "fixed/quantise.h"
 #include "formfactor/cache.h"
+#include "formfactor/cull.h"
 #include "formfactor/from_mesh.h"
 #include "formfactor/matrix_stats.h"
 #include "io/atomic_file.h"
@@ -120,6 +121,21 @@ struct StageLog {
   }
 };
 
+// The quantised scene, or the quantiser's refusal with what the user can change: row sums above 1
+// come from form factors that overestimate (ray casting with few samples between patches that
+// share an edge), not from the scene.
+QuantisedScene quantise_for_target(const RadiosityProblem& problem, const Settings& s, const MatrixStats& st) {
+  try {
+    return quantise(problem, {s.form_factor_bits, kRadiosityBoundBitsMax});
+  } catch (const std::domain_error& e) {
+    std::string hint;
+    if (st.max_row_sum > 1.0)
+      hint = "; the form factors' row sums reach " + std::to_string(st.max_row_sum) + " with " + form_factor_method_key(s.form_factors) +
+             ": try a more accurate method (--quality high, --ff-method high, or more --ff-samples)";
+    throw std::domain_error(e.what() + hint);
+  }
+}
+
 }  // namespace
 
 // The target between bakes, and the scene it holds (for a material-only re-bake).
@@ -224,14 +240,27 @@ BakeResult Baker::bake(const BakeOptions& o) {
                               {"max_reciprocity_error", st.max_reciprocity_error},
                               {"zero_fraction", st.zero_fraction}};
 
-    // The solve: every patch for now (culling joins here).
-    std::vector<int> solved(mesh.patches.size());
-    for (std::size_t k = 0; k < solved.size(); ++k) solved[k] = static_cast<int>(k);
+    // Patches that see nothing (and so are seen by nothing) leave the solve: B = E for them.
+    std::vector<int> patch_surface;
+    for (const scene::Patch& p : mesh.patches) patch_surface.push_back(p.surface);
+    const CullResult culled = cull_unseen_patches(ff_scene, f, patch_surface);
+    const std::vector<int>& solved = culled.kept;
+    json by_surface = json::array();
+    for (const CulledSurface& c : culled.culled_by_surface)
+      by_surface.push_back({{"surface", scene.surfaces.at(static_cast<std::size_t>(c.surface)).name},
+                            {"patches", c.patches},
+                            {"area", c.area}});
     report["scene"]["patches_solved"] = solved.size();
+    report["scene"]["culled"] = {{"patches", culled.culled.size()},
+                                 {"area", culled.culled_area},
+                                 {"reason", "see no other patch: nothing can light them and nothing sees them"},
+                                 {"by_surface", by_surface},
+                                 {"column_flux", culled.culled_column_flux}};
+    if (solved.empty()) throw std::invalid_argument(o.scene.string() + ": no patch sees another: nothing to solve");
 
     start = Clock::now();
     const RadiosityProblem problem = solve_problem(scene, mesh, f, solved);
-    QuantisedScene q = quantise(problem, {settings.form_factor_bits, kRadiosityBoundBitsMax});
+    QuantisedScene q = quantise_for_target(problem, settings, st);
     report["form_factors"]["quantisation"] = {{"bits", settings.form_factor_bits},
                                               {"max_column_energy_error", q.max_column_energy_error},
                                               {"zeroed_form_factors", q.zeroed_form_factors},
@@ -239,6 +268,8 @@ BakeResult Baker::bake(const BakeOptions& o) {
                                               {"energy_error_fraction", q.energy_error_fraction},
                                               {"energy_error_abs_fraction", q.energy_error_abs_fraction},
                                               {"zeroed_energy_fraction", q.zeroed_energy_fraction},
+                                              {"zeroed_emitters", q.zeroed_emitters},
+                                              {"zeroed_emission_fraction", q.zeroed_emission_fraction},
                                               {"max_row_sum", q.max_row_sum},
                                               {"max_reflectance_error", q.max_reflectance_error}};
     stages.add("quantise", true, seconds_since(start));

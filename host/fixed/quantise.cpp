@@ -165,8 +165,17 @@ QuantisedScene quantise(const RadiosityProblem& p, const QuantiseOptions& option
   q.radiosity_scale = e_max > 0 ? std::ldexp(1.0, options.radiosity_bits) / q.radiosity_bound : 1.0;
 
   q.emission.resize(p.emission.size());
-  for (std::size_t k = 0; k < p.emission.size(); ++k)
+  double emitted = 0, zeroed = 0;
+  for (std::size_t k = 0; k < p.emission.size(); ++k) {
     q.emission[k] = static_cast<std::uint32_t>(std::nearbyint(p.emission[k] * q.radiosity_scale));
+    const double power = p.emission[k] * p.area[k / static_cast<std::size_t>(channels)];
+    emitted += power;
+    if (q.emission[k] == 0 && p.emission[k] > 0) {
+      ++q.zeroed_emitters;
+      zeroed += power;
+    }
+  }
+  q.zeroed_emission_fraction = emitted > 0 ? zeroed / emitted : 0;
   return q;
 }
 

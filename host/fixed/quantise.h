@@ -50,6 +50,10 @@ struct QuantisedScene {
   double energy_error_abs_fraction = 0;       // Σ_i |Σ_j A_j (F^q_ji − F_ji)| / C: no cancelling between columns
   double zeroed_energy_fraction = 0;          // Σ A_j F_ji over entries that quantised to 0, / C
   double zero_fraction = 0;                   // of the n² quantised entries, those that are 0 (what zero runs save)
+  // Emission below half an LSB rounds to 0: such an emitter is gone from the solve. Counted, with
+  // the share of the emitted power (Σ A·E over channels) it carried, so a report can say so.
+  std::uint32_t zeroed_emitters = 0;          // patch-channels with E > 0 that quantised to 0
+  double zeroed_emission_fraction = 0;        // their Σ A·E / the scene's Σ A·E
 
   FormFactorColumn column(std::uint16_t shooter) const {
     return {mantissa.data() + static_cast<std::size_t>(shooter) * patch_count, shift[shooter]};

@@ -12,7 +12,7 @@ radbake_warnings(radbake_ff_rows)
 add_subdirectory(hemicube)
 add_subdirectory(raycast)
 
-add_library(radbake_formfactor STATIC from_mesh.cpp exact_matrix.cpp matrix_stats.cpp cache.cpp method.cpp)
+add_library(radbake_formfactor STATIC from_mesh.cpp exact_matrix.cpp matrix_stats.cpp cache.cpp method.cpp cull.cpp)
 add_library(radbake::formfactor ALIAS radbake_formfactor)
 target_include_directories(radbake_formfactor PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(radbake_formfactor PUBLIC radbake_scene radbake_ff_exact radbake_ff_hemicube radbake_ff_raycast radbake_host glm::glm

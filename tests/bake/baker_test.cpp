@@ -11,6 +11,7 @@
 #include "bake/bake_state.h"
 #include "bake/solve_problem.h"
 #include "fixed/fixed_solve.h"
+#include "formfactor/cull.h"
 #include "formfactor/from_mesh.h"
 #include "formfactor/method.h"
 #include "scene/load_scene.h"
@@ -90,9 +91,9 @@ TEST(Bake, WritesTheTablesAndMatchesTheInProcessFirmwareBitForBit) {
   const scene::PatchMesh mesh = scene::mesh_scene(loaded.scene, {*o.patch_size});
   FormFactorMethod m;
   m.samples = *o.ff_samples;
-  const FormFactorMatrix f = compute_form_factors(form_factor_scene(mesh), m);
-  std::vector<int> all(mesh.patches.size());
-  for (std::size_t k = 0; k < all.size(); ++k) all[k] = static_cast<int>(k);
+  const FormFactorScene ff_scene = form_factor_scene(mesh);
+  const FormFactorMatrix f = compute_form_factors(ff_scene, m);
+  const std::vector<int> all = cull_unseen_patches(ff_scene, f).kept;
   const RadiosityProblem problem = solve_problem(loaded.scene, mesh, f, all);
   FixedSolveOptions fo;
   fo.tolerance = preset(Quality::normal).tolerance;
@@ -220,6 +221,24 @@ TEST(Bake, BadInputIsRefusedWithItsName) {
   EXPECT_FALSE(std::filesystem::exists(dir / "out"));  // nothing was created by the failures
 }
 
+// Floor patches wholly under the blocks see nothing: they leave the solve, the report names where
+// they were, and their radiosity is their emission (0), not a solved value.
+TEST(Bake, PatchesUnderTheBlocksAreCulledAndDark) {
+  const auto dir = fresh_temp_dir();
+  BakeOptions o = small_bake(dir / "out", dir / "cache");
+  o.patch_size = 55;
+  const BakeResult r = Baker().bake(o);
+  const nlohmann::json& culled = r.report["scene"]["culled"];
+  ASSERT_GT(culled["patches"].get<int>(), 0);
+  EXPECT_EQ(r.report["scene"]["patches_solved"].get<int>() + culled["patches"].get<int>(), r.report["scene"]["patches"].get<int>());
+  bool floor = false;
+  for (const auto& s : culled["by_surface"]) floor = floor || s["surface"].get<std::string>().find("floor") != std::string::npos;
+  EXPECT_TRUE(floor) << culled.dump();
+  std::size_t dark = 0;
+  for (const glm::dvec3& b : radiosity_of(o.out)) dark += b == glm::dvec3(0.0);
+  EXPECT_GE(dark, culled["patches"].get<std::size_t>());
+}
+
 // The real Cortex-M3 image under QEMU bakes what the emulator board with the same memory bakes, to
 // the bit (scripts/test builds the images first; elsewhere the test says why it cannot run).
 TEST(Bake, OnTheQemuCortexM3ImageMatchesTheEmulatorBitForBit) {
@@ -235,6 +254,27 @@ TEST(Bake, OnTheQemuCortexM3ImageMatchesTheEmulatorBitForBit) {
   o.target = "emulator";
   o.emulator_args = {"--profile", "64k"};
   Baker().bake(o);
+  EXPECT_EQ(radiosity_of(dir / "qemu"), radiosity_of(dir / "emulator"));
+}
+
+// The Cortex-M0 image (16 KiB: streaming, one column over the UART per shot) bakes what the
+// emulator's 16 KiB profile bakes, to the bit.
+TEST(Bake, OnTheQemuCortexM0ImageStreamsAndMatchesTheEmulatorBitForBit) {
+  if (!std::filesystem::exists(qemu_image_path(*find_qemu_board("microbit"))))
+    GTEST_SKIP() << "no Cortex-M0 image at " << qemu_image_path(*find_qemu_board("microbit"))
+                 << " (cmake --preset qemu-microbit && cmake --build build/qemu-microbit)";
+  const auto dir = fresh_temp_dir();
+  BakeOptions o = small_bake(dir / "qemu", dir / "cache");
+  o.patch_size = 180;   // 92 patches: too many for 12 KiB resident; every shot streams a column over the UART
+  o.tolerance = 1e-2;  // a few hundred shots, each a round trip at UART speed
+  o.target = "qemu:microbit";
+  const BakeResult on_qemu = Baker().bake(o);
+  EXPECT_EQ(on_qemu.report["target"]["mode"], "streaming");
+  o.out = dir / "emulator";
+  o.target = "emulator";
+  o.emulator_args = {"--profile", "16k"};
+  const BakeResult on_emulator = Baker().bake(o);
+  EXPECT_EQ(on_emulator.report["target"]["mode"], "streaming");
   EXPECT_EQ(radiosity_of(dir / "qemu"), radiosity_of(dir / "emulator"));
 }
 
