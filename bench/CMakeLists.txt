@@ -5,6 +5,11 @@ add_executable(radbake_bench main.cpp solver_bench.cpp link_bench.cpp formfactor
 target_link_libraries(radbake_bench PRIVATE radbake_bake radbake_host radbake_formfactor benchmark::benchmark)
 target_include_directories(radbake_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 radbake_warnings(radbake_bench)
+# The form-factor benchmarks measure Embree's raw packet rate through the ray caster's own scene
+# (formfactor/raycast/occlusion_scene.h, whose header includes Embree's), on the project's Cornell box.
+find_package(embree 3 CONFIG REQUIRED)
+target_link_libraries(radbake_bench PRIVATE embree)
+target_compile_definitions(radbake_bench PRIVATE RADBAKE_PROJECT_SCENES="${PROJECT_SOURCE_DIR}/scenes")
 
 # Fixed work for callgrind's instruction counts (scripts/bench-instructions).
 add_executable(radbake_count_updates count_updates.cpp)

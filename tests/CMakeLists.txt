@@ -82,14 +82,20 @@ foreach(case cornell_box:140 CornellBox-Original:0.5)
   string(REPLACE ":" ";" _parts ${case})
   list(GET _parts 0 name)
   list(GET _parts 1 size)
-  foreach(method raycast hemicube)
+  foreach(method raycast hemicube high)
     add_test(NAME cli_formfactors_${method}_${name}
       COMMAND radbake formfactors ${_scenes}/${name}.obj --method ${method} --samples 4 --resolution 32
               --patch-size ${size} --no-cache --quiet --out ${CMAKE_CURRENT_BINARY_DIR}/ff-${method}-${name}.csv)
     set_tests_properties(cli_formfactors_${method}_${name} PROPERTIES
-      PASS_REGULAR_EXPRESSION "[0-9]+ patches, ${method} \\(cache off\\).*row sums [0-9.]+\\.\\.[0-9.]+ .*reciprocity error")
+      PASS_REGULAR_EXPRESSION "[0-9]+ patches, ${method} \\(cache off\\).*row sums [0-9.]+\\.\\.[0-9.]+ .*reciprocity error.*culled [0-9]+ patches")
   endforeach()
 endforeach()
+# Floor patches wholly under the blocks are culled, and named by surface.
+add_test(NAME cli_formfactors_high_culls_under_the_blocks
+  COMMAND radbake formfactors ${PROJECT_SOURCE_DIR}/scenes/cornell-box.obj --method high --samples 4 --patch-size 55
+          --no-cache --quiet --out ${CMAKE_CURRENT_BINARY_DIR}/ff-high-culled.csv)
+set_tests_properties(cli_formfactors_high_culls_under_the_blocks PROPERTIES
+  PASS_REGULAR_EXPRESSION "culled [1-9][0-9]* patches, area [0-9.e+]+ \\(floor [0-9]+\\)")
 
 # radbake bake as a user runs it: a small Cornell box end to end, and each kind of bad input failing
 # with a non-zero exit and a message that names what is wrong (two tests each: CTest checks either

@@ -56,11 +56,14 @@ void take_report(uint16_t received) {
 
 }  // namespace
 
+// In place, field by field: `g_hid = Hid{}` would build the 9 KiB of queues as a temporary on the
+// stack first (the RP2040's stack bound caught it). The counters survive a reset.
 void hid_reset() {
-  const uint32_t malformed = g_hid.malformed, dropped = g_hid.dropped;
-  g_hid = Hid{};
-  g_hid.malformed = malformed;
-  g_hid.dropped = dropped;
+  g_hid.rx.clear();
+  g_hid.tx.clear();
+  g_hid.out_armed = false;
+  g_hid.in_busy = false;
+  g_hid.idle_rate = 0;
 }
 
 void hid_open() {

@@ -39,10 +39,14 @@ void send_next() {
 
 }  // namespace
 
+// In place, field by field: `g_vendor = Vendor{}` would build the queues as a temporary on the
+// stack first (the RP2040's stack bound caught it). The counter survives a reset.
 void vendor_reset() {
-  const uint32_t dropped = g_vendor.dropped;
-  g_vendor = Vendor{};
-  g_vendor.dropped = dropped;
+  g_vendor.rx.clear();
+  g_vendor.tx.clear();
+  g_vendor.out_armed = false;
+  g_vendor.in_busy = false;
+  g_vendor.ended_on_boundary = false;
 }
 
 void vendor_open() {

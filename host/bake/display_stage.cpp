@@ -1,5 +1,8 @@
 #include "bake/display_stage.h"
 
+#include <algorithm>
+#include <utility>
+
 #include "display/vertex_radiosity.h"
 #include "export/scene_glb.h"
 #include "image/image.h"
@@ -11,6 +14,35 @@
 #include "render/view_triangles.h"
 
 namespace radbake::bake {
+namespace {
+
+// The exposure of every picture of a bake: the 99th percentile, by area, of the luminance of the
+// patches that do not emit maps to 0.9, so the lit scene fills the range and the lights clip to
+// white whatever their emission (a light a few hundred thousand times the walls, or a light that
+// covers more than 1 % of the atlas, would otherwise set it and leave the room black).
+double bake_exposure(const scene::Scene& scene, const scene::PatchMesh& mesh, const std::vector<glm::dvec3>& radiosity,
+                     const image::LinearImage& lightmap) {
+  std::vector<std::pair<double, double>> lum_area;
+  double total = 0;
+  for (std::size_t k = 0; k < mesh.patches.size(); ++k) {
+    const scene::Patch& p = mesh.patches[k];
+    const glm::dvec3 e = scene.materials.at(static_cast<std::size_t>(p.material)).emission;
+    if (e.x > 0 || e.y > 0 || e.z > 0) continue;
+    const glm::dvec3& b = radiosity[k];
+    const double lum = 0.2126 * b.x + 0.7152 * b.y + 0.0722 * b.z;  // Rec. 709, as image::auto_exposure
+    if (lum <= 0) continue;
+    lum_area.emplace_back(lum, p.area);
+    total += p.area;
+  }
+  if (lum_area.empty()) return image::auto_exposure(lightmap);
+  std::sort(lum_area.begin(), lum_area.end());
+  double below = 0;
+  for (const auto& [lum, area] : lum_area)
+    if ((below += area) >= 0.99 * total) return 0.9 / lum;
+  return 0.9 / lum_area.back().first;
+}
+
+}  // namespace
 
 nlohmann::json write_display(const std::filesystem::path& dir, const scene::Scene& scene, const scene::PatchMesh& mesh,
                              const std::vector<glm::dvec3>& radiosity, const DisplayOptions& options) {
@@ -29,9 +61,8 @@ nlohmann::json write_display(const std::filesystem::path& dir, const scene::Scen
   values.per_patch = radiosity;
   const image::LinearImage lightmap = lightmap::bake_lightmap(atlas, mesh, values, lightmap::Shading::smooth);
 
-  // One exposure for every picture of the bake, from the lightmap (it shows every surface once, in
-  // proportion to its area), so the view, the atlas and the glb agree.
-  const image::ToneMap tone{image::auto_exposure(lightmap), image::ToneCurve::clamp};
+  // One exposure for every picture of the bake, so the view, the atlas and the glb agree.
+  const image::ToneMap tone{bake_exposure(scene, mesh, radiosity, lightmap), image::ToneCurve::clamp};
   const std::vector<std::uint8_t> lightmap_png = image::encode_png_srgb(lightmap, tone);
   write_file_atomically(dir / "lightmap.png", [&](std::ostream& s) {
     s.write(reinterpret_cast<const char*>(lightmap_png.data()), static_cast<std::streamsize>(lightmap_png.size()));

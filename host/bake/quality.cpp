@@ -25,21 +25,21 @@ BakeSettings preset(Quality quality) {
   switch (quality) {
     case Quality::draft:
       s.patches_per_extent = 8;
-      s.form_factors.name = "raycast";
+      s.form_factors.name = "high";
       s.form_factors.samples = 4;
       s.form_factor_bits = 12;
       s.tolerance = 1e-3;
       break;
     case Quality::normal:
       s.patches_per_extent = 16;
-      s.form_factors.name = "raycast";
+      s.form_factors.name = "high";
       s.form_factors.samples = 16;
       s.form_factor_bits = 16;
       s.tolerance = 1e-4;
       break;
     case Quality::high:
       s.patches_per_extent = 24;
-      s.form_factors.name = "raycast";
+      s.form_factors.name = "high";
       s.form_factors.samples = 64;
       s.form_factor_bits = 16;
       s.tolerance = 1e-5;

@@ -1,7 +1,9 @@
 // `radbake formfactors SCENE --method M --out FILE.csv`: the form factors of a meshed scene for
 // inspection, the same numbers that feed a solve. FILE.csv has `i,j,F` rows (non-zero entries);
 // FILE.patches.csv beside it has the patch table. Both are written atomically. A short report
-// (row sums, reciprocity, zeros, time) goes to stdout, as JSON with --json.
+// (row sums, reciprocity, zeros, time, and the patches culled because they see nothing: see
+// formfactor/cull.h) goes to stdout, as JSON with --json. The CSV keeps every patch; the patch
+// table says which are culled.
 #include <chrono>
 #include <cstdio>
 #include <iomanip>
@@ -10,6 +12,7 @@
 
 #include "commands.h"
 #include "formfactor/cache.h"
+#include "formfactor/cull.h"
 #include "formfactor/from_mesh.h"
 #include "formfactor/matrix_stats.h"
 #include "formfactor/method.h"
@@ -34,7 +37,8 @@ struct FormFactorsOptions {
   bool quiet = false;
 };
 
-void write_outputs(const FormFactorsOptions& o, const scene::PatchMesh& mesh, const FormFactorMatrix& f) {
+void write_outputs(const FormFactorsOptions& o, const scene::PatchMesh& mesh, const FormFactorMatrix& f,
+                   const CullResult& cull) {
   const std::filesystem::path out = o.out;
   write_file_atomically(out, [&](std::ostream& s) {
     s << "i,j,F\n" << std::setprecision(17);
@@ -45,11 +49,12 @@ void write_outputs(const FormFactorsOptions& o, const scene::PatchMesh& mesh, co
   std::filesystem::path table = out;
   table.replace_extension(".patches.csv");
   write_file_atomically(table, [&](std::ostream& s) {
-    s << "id,surface,area,cx,cy,cz,nx,ny,nz\n" << std::setprecision(17);
+    s << "id,surface,area,cx,cy,cz,nx,ny,nz,culled\n" << std::setprecision(17);
     for (std::size_t k = 0; k < mesh.patches.size(); ++k) {
       const scene::Patch& p = mesh.patches[k];
       s << k << ',' << p.surface << ',' << p.area << ',' << p.centroid.x << ',' << p.centroid.y << ',' << p.centroid.z
-        << ',' << p.normal.x << ',' << p.normal.y << ',' << p.normal.z << '\n';
+        << ',' << p.normal.x << ',' << p.normal.y << ',' << p.normal.z << ',' << (cull.reduced_index[k] < 0 ? 1 : 0)
+        << '\n';
     }
   });
 }
@@ -80,20 +85,35 @@ int run_formfactors(const FormFactorsOptions& o) {
       std::fprintf(stderr, "radbake formfactors: warning: not cached: %s\n", e.what());
     }
   }
-  write_outputs(o, mesh, f);
+  std::vector<int> patch_surface;
+  for (const scene::Patch& p : mesh.patches) patch_surface.push_back(p.surface);
+  const CullResult cull = cull_unseen_patches(s, f, patch_surface);
+  write_outputs(o, mesh, f, cull);
   const MatrixStats st = matrix_stats(s, f);
+  nlohmann::json culled_surfaces = nlohmann::json::array();
+  std::string culled_text;
+  for (const CulledSurface& c : cull.culled_by_surface) {
+    const std::string& name = loaded.scene.surfaces[static_cast<std::size_t>(c.surface)].name;
+    culled_surfaces.push_back({{"surface", c.surface}, {"name", name}, {"patches", c.patches}, {"area", c.area}});
+    culled_text += (culled_text.empty() ? " (" : ", ") + name + " " + std::to_string(c.patches);
+  }
+  if (!culled_text.empty()) culled_text += ")";
   const nlohmann::json report{{"scene", o.scene},         {"method", o.method.name},
                               {"patches", f.patch_count}, {"occluder_faces", s.occluders.size()},
                               {"seconds", seconds},       {"row_sum", {{"min", st.min_row_sum}, {"mean", st.mean_row_sum}, {"max", st.max_row_sum}}},
                               {"max_reciprocity_error", st.max_reciprocity_error},
                               {"zero_fraction", st.zero_fraction},
                               {"cache", o.no_cache ? "off" : hit ? "hit" : "miss"},
+                              {"culled", {{"patches", cull.culled.size()}, {"area", cull.culled_area}, {"column_flux", cull.culled_column_flux},
+                                          {"surfaces", culled_surfaces}}},
                               {"out", o.out}};
   if (o.json) std::printf("%s\n", report.dump(2).c_str());
   else
-    std::printf("%d patches, %s (cache %s): %.3f s; row sums %.6f..%.6f (mean %.6f), reciprocity error %.2g, %.1f%% zero; wrote %s\n",
+    std::printf("%d patches, %s (cache %s): %.3f s; row sums %.6f..%.6f (mean %.6f), reciprocity error %.2g, %.1f%% zero; "
+                "culled %zu patches, area %.6g%s; wrote %s\n",
                 f.patch_count, o.method.name.c_str(), o.no_cache ? "off" : hit ? "hit" : "miss", seconds, st.min_row_sum, st.max_row_sum, st.mean_row_sum,
-                st.max_reciprocity_error, 100 * st.zero_fraction, o.out.c_str());
+                st.max_reciprocity_error, 100 * st.zero_fraction, cull.culled.size(), cull.culled_area, culled_text.c_str(),
+                o.out.c_str());
   return 0;
 }
 
@@ -105,9 +125,14 @@ void add_formfactors_command(CLI::App& app) {
   cmd->add_option("SCENE", o->scene, "Scene file (OBJ+MTL, glTF, glb)")->required();
   cmd->add_option("--method", o->method.name, form_factor_method_help())->check(CLI::IsMember(form_factor_method_names()));
   cmd->add_option("--resolution", o->method.resolution, "hemicube: pixels across the top face (even)")->check(CLI::Range(2, 4096));
-  cmd->add_option("--samples", o->method.samples, "raycast: sample points per patch, a perfect square (4, 16, 64, ...)")
+  cmd->add_option("--samples", o->method.samples,
+                  "raycast, high: sample points per patch of a pair, a perfect square (4, 16, 64, ...); high casts them "
+                  "only for pairs a blocker may stand between")
       ->check(CLI::Range(1, 4096));
-  cmd->add_option("--seed", o->method.seed, "raycast: seed of the jittered samples");
+  cmd->add_option("--seed", o->method.seed, "raycast, high: seed of the jittered samples");
+  cmd->add_option("--order", o->method.quadrature_order,
+                  "high: Gauss-Legendre points per piece of the exact contour integral (default 8)")
+      ->check(CLI::Range(1, 64));
   cmd->add_option("--out", o->out, "CSV of i,j,F rows; the patch table goes beside it")->required();
   cmd->add_option("--patch-size", o->patch_size, "Target patch size in scene units (default: extent / 16)")
       ->check(CLI::NonNegativeNumber);

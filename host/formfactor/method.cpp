@@ -6,24 +6,29 @@
 
 #include "formfactor/exact_matrix.h"
 #include "formfactor/hemicube/hemicube.h"
+#include "formfactor/high/high.h"
 #include "formfactor/raycast/raycast.h"
 
 namespace radbake {
 
 const std::vector<std::string>& form_factor_method_names() {
-  static const std::vector<std::string> names{"raycast", "hemicube", "exact-unoccluded"};
+  static const std::vector<std::string> names{"raycast", "hemicube", "high", "exact-unoccluded"};
   return names;
 }
 
 std::string form_factor_method_help() {
   return "raycast (Embree visibility between stratified samples, exact point-to-polygon kernel, pairs once), "
-         "hemicube (CPU rasterised, per patch centroid), or exact-unoccluded (contour integral, no visibility: "
+         "hemicube (CPU rasterised, per patch centroid), high (exact contour integral times ray-cast visibility only "
+         "where a blocker may intervene: exact in empty rooms), or exact-unoccluded (contour integral, no visibility: "
          "empty convex rooms only)";
 }
 
 std::string form_factor_method_key(const FormFactorMethod& m) {
   if (m.name == "hemicube") return "hemicube resolution=" + std::to_string(m.resolution);
   if (m.name == "raycast") return "raycast samples=" + std::to_string(m.samples) + " seed=" + std::to_string(m.seed);
+  if (m.name == "high")
+    return "high samples=" + std::to_string(m.samples) + " seed=" + std::to_string(m.seed) +
+           " order=" + std::to_string(m.quadrature_order);
   return m.name;
 }
 
@@ -56,6 +61,19 @@ FormFactorMatrix compute_form_factors(const FormFactorScene& s, const FormFactor
     f = formfactor::raycast_form_factors(s, r, &rs);
     run.rays = rs.rays;
     run.pairs = rs.pairs;
+    run.pairs_traced = rs.pairs_traced;
+  } else if (m.name == "high") {
+    formfactor::HighOptions h;
+    h.quadrature.order = m.quadrature_order;
+    h.samples_per_pair = m.samples;
+    h.seed = m.seed;
+    h.threads = m.threads;
+    h.progress = progress;
+    formfactor::HighStats hs;
+    f = formfactor::high_form_factors(s, h, &hs);
+    run.rays = hs.rays;
+    run.pairs = hs.pairs;
+    run.pairs_traced = hs.pairs_traced;
   } else {
     throw std::invalid_argument("unknown form-factor method '" + m.name + "'");
   }

@@ -14,12 +14,13 @@ namespace radbake {
 struct FormFactorMethod {
   std::string name = "raycast";  // one of form_factor_method_names()
   int resolution = 128;          // hemicube: pixels across the top face
-  int samples = 16;              // raycast: sample points per patch of a pair (a perfect square)
-  std::uint32_t seed = 1;        // raycast: seed of the jittered samples
+  int samples = 16;              // raycast, high: sample points per patch of a pair (a perfect square)
+  std::uint32_t seed = 1;        // raycast, high: seed of the jittered samples
+  int quadrature_order = 8;      // high: Gauss–Legendre points per piece of the contour integral
   int threads = 0;               // 0: every core; never changes the numbers
 };
 
-// "raycast", "hemicube", "exact-unoccluded", ...
+// "raycast", "hemicube", "high", "exact-unoccluded"
 const std::vector<std::string>& form_factor_method_names();
 // For --help: what each method does and costs.
 std::string form_factor_method_help();
@@ -33,6 +34,7 @@ struct FormFactorRunStats {
   double seconds = 0;
   std::uint64_t rays = 0;
   std::uint64_t pairs = 0;
+  std::uint64_t pairs_traced = 0;  // raycast, high: pairs that cast rays (high: the blocker test found something)
 };
 
 // Throws std::invalid_argument for an unknown method or bad parameters, and for exact-unoccluded on a

@@ -1,8 +1,12 @@
-// Linear RGB half-float OpenEXR (OpenEXR 3's RGBA interface), encoded in memory so the file itself
-// is written atomically like every other output.
-#include <half.h>
+// Linear RGB 32-bit float OpenEXR (OpenEXR 3's general interface), encoded in memory so the file
+// itself is written atomically like every other output. Float, not half: a bake's radiosity is in
+// the scene's own units, and emitters of 10^5 or more (the Cornell light in some files) are beyond
+// half's 65504.
+#include <ImfChannelList.h>
+#include <ImfFrameBuffer.h>
 #include <ImfHeader.h>
-#include <ImfRgbaFile.h>
+#include <ImfInputFile.h>
+#include <ImfOutputFile.h>
 #include <ImfStdIO.h>
 
 #include <cmath>
@@ -17,34 +21,41 @@ namespace radbake::image {
 
 namespace {
 
-half to_half(float value, std::size_t index, int width) {
-  const half h(value);
-  if (h.isNan() || h.isInfinity()) {
-    const std::size_t pixel = index / 3;
-    throw std::invalid_argument("EXR: pixel (" + std::to_string(pixel % static_cast<std::size_t>(width)) + ", " +
-                                std::to_string(pixel / static_cast<std::size_t>(width)) + ") holds " +
-                                std::to_string(value) + ", which half precision cannot store (|x| < 65520)");
-  }
-  return h;
+constexpr const char* kChannels[3] = {"R", "G", "B"};
+
+void require_finite(const LinearImage& image) {
+  for (std::size_t k = 0; k < image.rgb.size(); ++k)
+    if (!std::isfinite(image.rgb[k])) {
+      const std::size_t pixel = k / 3;
+      throw std::invalid_argument("EXR: pixel (" + std::to_string(pixel % static_cast<std::size_t>(image.width)) + ", " +
+                                  std::to_string(pixel / static_cast<std::size_t>(image.width)) + ") holds " +
+                                  std::to_string(image.rgb[k]) + ", which is not a finite value");
+    }
+}
+
+// The interleaved RGB floats as OpenEXR slices (x stride 3 floats, y stride one row).
+Imf::FrameBuffer slices(float* base, int width) {
+  Imf::FrameBuffer frame;
+  const std::size_t x_stride = 3 * sizeof(float), y_stride = x_stride * static_cast<std::size_t>(width);
+  for (int c = 0; c < 3; ++c)
+    frame.insert(kChannels[c], Imf::Slice(Imf::FLOAT, reinterpret_cast<char*>(base + c), x_stride, y_stride));
+  return frame;
 }
 
 }  // namespace
 
 std::vector<std::uint8_t> encode_exr(const LinearImage& image) {
   require_well_formed(image, "EXR");
-  std::vector<Imf::Rgba> pixels(static_cast<std::size_t>(image.width) * static_cast<std::size_t>(image.height));
-  for (std::size_t p = 0; p < pixels.size(); ++p) {
-    pixels[p].r = to_half(image.rgb[3 * p], 3 * p, image.width);
-    pixels[p].g = to_half(image.rgb[3 * p + 1], 3 * p + 1, image.width);
-    pixels[p].b = to_half(image.rgb[3 * p + 2], 3 * p + 2, image.width);
-    pixels[p].a = half(1.0f);
-  }
+  require_finite(image);
+  std::vector<float> pixels = image.rgb;  // the writer takes a mutable base
   try {
+    Imf::Header header(image.width, image.height);
+    for (const char* c : kChannels) header.channels().insert(c, Imf::Channel(Imf::FLOAT));
     Imf::StdOSStream stream;
     {
       // The file is complete (offset table patched) only once the writer is destroyed.
-      Imf::RgbaOutputFile file(stream, Imf::Header(image.width, image.height), Imf::WRITE_RGB);
-      file.setFrameBuffer(pixels.data(), 1, static_cast<std::size_t>(image.width));
+      Imf::OutputFile file(stream, header);
+      file.setFrameBuffer(slices(pixels.data(), image.width));
       file.writePixels(image.height);
     }
     const std::string bytes = stream.str();
@@ -68,22 +79,16 @@ void write_exr(const std::filesystem::path& path, const LinearImage& image) {
 
 LinearImage read_exr(const std::filesystem::path& path) {
   try {
-    Imf::RgbaInputFile file(path.c_str());
-    const Imath::Box2i window = file.dataWindow();
+    Imf::InputFile file(path.c_str());
+    const Imath::Box2i window = file.header().dataWindow();
     const int width = window.max.x - window.min.x + 1;
     const int height = window.max.y - window.min.y + 1;
-    std::vector<Imf::Rgba> pixels(static_cast<std::size_t>(width) * static_cast<std::size_t>(height));
-    // The frame buffer is addressed in data-window coordinates: shift its base so (min.x, min.y) is pixel 0.
-    const std::ptrdiff_t origin = static_cast<std::ptrdiff_t>(window.min.x) +
-                                  static_cast<std::ptrdiff_t>(window.min.y) * static_cast<std::ptrdiff_t>(width);
-    file.setFrameBuffer(pixels.data() - origin, 1, static_cast<std::size_t>(width));
-    file.readPixels(window.min.y, window.max.y);
     LinearImage image(width, height);
-    for (std::size_t p = 0; p < pixels.size(); ++p) {
-      image.rgb[3 * p] = pixels[p].r;
-      image.rgb[3 * p + 1] = pixels[p].g;
-      image.rgb[3 * p + 2] = pixels[p].b;
-    }
+    // The frame buffer is addressed in data-window coordinates: shift its base so (min.x, min.y) is pixel 0.
+    const std::ptrdiff_t origin = 3 * (static_cast<std::ptrdiff_t>(window.min.x) +
+                                       static_cast<std::ptrdiff_t>(window.min.y) * static_cast<std::ptrdiff_t>(width));
+    file.setFrameBuffer(slices(image.rgb.data() - origin, width));  // missing channels read as 0
+    file.readPixels(window.min.y, window.max.y);
     return image;
   } catch (const std::exception& error) {
     throw std::runtime_error("cannot read EXR " + path.string() + ": " + error.what());

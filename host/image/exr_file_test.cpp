@@ -1,4 +1,5 @@
 #include <cmath>
+#include <limits>
 #include <filesystem>
 #include <stdexcept>
 
@@ -12,57 +13,36 @@ namespace {
 
 using scene::testing::fresh_temp_dir;
 
-// Half precision: 10 stored mantissa bits, round to nearest, so a normal value (|x| ≥ 2^-14) comes
-// back within half a unit in the last place, 2^-11 relative; below that the spacing is the
-// subnormal step 2^-24, so within 2^-25 absolute.
-double half_rounding_bound(double x) { return std::max(std::abs(x) * std::ldexp(1.0, -11), std::ldexp(1.0, -25)); }
-
-TEST(Exr, RoundTripsWithinHalfPrecision) {
+// 32-bit float channels: whatever finite float goes in comes back bit for bit, over the whole range
+// a bake can produce (emitters of 10^5 and more, radiosity of 10^-7).
+TEST(Exr, RoundTripsEveryFiniteFloatExactly) {
   const int width = 37, height = 23;
   LinearImage image(width, height);
-  // Values over the whole useful range: 1e-7 to 6e4, on a log scale, channels differing.
   for (int y = 0; y < height; ++y)
     for (int x = 0; x < width; ++x) {
       const double t = static_cast<double>(y * width + x) / (width * height - 1);
-      const double v = std::pow(10.0, -7.0 + t * 11.7);
-      image.set(x, y, {static_cast<float>(v), static_cast<float>(v * 0.5), static_cast<float>(0.3 * t)});
+      const double v = std::pow(10.0, -30.0 + t * 60.0);  // 1e-30 .. 1e30
+      image.set(x, y, {static_cast<float>(v), static_cast<float>(-v * 0.5), static_cast<float>(0.3 * t)});
     }
+  image.set(0, 0, {3.4e38f, std::ldexp(1.0f, -149), 343981.25f});  // float's largest, smallest subnormal, a bright light
   const auto path = fresh_temp_dir() / "ramp.exr";
   write_exr(path, image);
   const LinearImage read = read_exr(path);
   ASSERT_EQ(read.width, width);
   ASSERT_EQ(read.height, height);
-  double worst_ratio = 0.0;
-  for (std::size_t k = 0; k < image.rgb.size(); ++k) {
-    const double error = std::abs(static_cast<double>(read.rgb[k]) - static_cast<double>(image.rgb[k]));
-    worst_ratio = std::max(worst_ratio, error / half_rounding_bound(static_cast<double>(image.rgb[k])));
-    ASSERT_LE(error, half_rounding_bound(static_cast<double>(image.rgb[k]))) << "value " << k << ": " << image.rgb[k] << " read as " << read.rgb[k];
-  }
-  // The bound is tight: some value does use most of it (otherwise it was not half precision).
-  EXPECT_GT(worst_ratio, 0.5);
+  EXPECT_EQ(read.rgb, image.rgb);
 }
 
-TEST(Exr, ValuesHalfHoldsExactlyComeBackExactly) {
-  LinearImage image(4, 1);
-  image.set(0, 0, {0.0f, 1.0f, 0.5f});
-  image.set(1, 0, {65504.0f, std::ldexp(1.0f, -24), -2.0f});  // half's largest, smallest subnormal
-  image.set(2, 0, {0.71875f, 17.0f, 12.0f});
-  image.set(3, 0, {0.0f, 0.0f, 0.0f});
-  const auto path = fresh_temp_dir() / "exact.exr";
-  write_exr(path, image);
-  EXPECT_EQ(read_exr(path).rgb, image.rgb);
-}
-
-TEST(Exr, RefusesWhatHalfCannotStore) {
+TEST(Exr, RefusesWhatIsNotFinite) {
   LinearImage image(3, 2);
-  image.set(1, 1, {0.0f, 70000.0f, 0.0f});
+  image.set(1, 1, {0.0f, std::numeric_limits<float>::infinity(), 0.0f});
   try {
     encode_exr(image);
-    FAIL() << "70000 stored as half";
+    FAIL() << "infinity stored";
   } catch (const std::invalid_argument& error) {
     EXPECT_NE(std::string(error.what()).find("pixel (1, 1)"), std::string::npos) << error.what();
   }
-  image.set(1, 1, {0.0f, 65519.0f, 0.0f});  // still rounds to 65504
+  image.set(1, 1, {0.0f, 1e30f, 0.0f});
   EXPECT_NO_THROW(encode_exr(image));
   image.set(0, 0, {std::nanf(""), 0.0f, 0.0f});
   EXPECT_THROW(encode_exr(image), std::invalid_argument);
@@ -76,7 +56,7 @@ TEST(Exr, AFailedWriteNamesThePathAndKeepsTheOldFile) {
   image.set(0, 0, {1.0f, 2.0f, 3.0f});
   write_exr(path, image);
   LinearImage bad(2, 2);
-  bad.set(0, 1, {1e9f, 0.0f, 0.0f});
+  bad.set(0, 1, {std::nanf(""), 0.0f, 0.0f});
   try {
     write_exr(path, bad);
     FAIL();

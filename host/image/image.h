@@ -1,5 +1,5 @@
 // A linear-light RGB image and the two files people read it from: an 8-bit sRGB PNG (tone-mapped at
-// a stated exposure) and a linear half-float OpenEXR. Both writers replace the file atomically.
+// a stated exposure) and a linear 32-bit float OpenEXR. Both writers replace the file atomically.
 //
 // (Interface fixed up front so the lightmap baker, the view renderer and the glTF exporter can be
 // written side by side; host/image/*.cpp implement it.)
@@ -63,11 +63,10 @@ std::vector<std::uint8_t> encode_png_srgb(const LinearImage& image, const ToneMa
 
 // Throw std::runtime_error naming the path on any failure; the old file, if any, is untouched.
 void write_png_srgb(const std::filesystem::path& path, const LinearImage& image, const ToneMap& tone);
-void write_exr(const std::filesystem::path& path, const LinearImage& image);  // RGB half, linear
+void write_exr(const std::filesystem::path& path, const LinearImage& image);  // RGB float, linear
 
-// EXR bytes (RGB half, ZIP compression, linear), what write_exr writes. A value that half cannot
-// hold (NaN, or a magnitude that rounds to infinity: ≥ 65520) is refused with std::invalid_argument
-// naming the pixel, rather than written as infinity.
+// EXR bytes (RGB 32-bit float, ZIP compression, linear), what write_exr writes: every finite float
+// comes back exactly. A NaN or infinity is refused with std::invalid_argument naming the pixel.
 std::vector<std::uint8_t> encode_exr(const LinearImage& image);
 
 // Readers, for tests and for re-reading a bake. Throw std::runtime_error naming the path.

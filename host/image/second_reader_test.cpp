@@ -63,13 +63,13 @@ TEST(SecondReader, PngcheckRejectsADamagedFile) {
   EXPECT_NE(check.status, 0) << check.output;
 }
 
-TEST(SecondReader, ExrheaderSeesThreeHalfChannelsAndTheDataWindow) {
+TEST(SecondReader, ExrheaderSeesThreeFloatChannelsAndTheDataWindow) {
   const auto path = fresh_temp_dir() / "gradient.exr";
   write_exr(path, gradient(37, 11));
   const CommandResult check = run(std::string(RADBAKE_EXRHEADER) + " '" + path.string() + "'");
   EXPECT_EQ(check.status, 0) << check.output;
   for (const char* channel : {"B", "G", "R"})
-    EXPECT_TRUE(std::regex_search(check.output, std::regex(std::string("\\n\\s+") + channel + ", 16-bit floating-point"))) << check.output;
+    EXPECT_TRUE(std::regex_search(check.output, std::regex(std::string("\\n\\s+") + channel + ", 32-bit floating-point"))) << check.output;
   EXPECT_FALSE(std::regex_search(check.output, std::regex("\\n\\s+A, "))) << check.output;
   EXPECT_TRUE(std::regex_search(check.output, std::regex("dataWindow \\(type box2i\\): \\(0 0\\) - \\(36 10\\)"))) << check.output;
 }

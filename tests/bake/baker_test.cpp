@@ -89,7 +89,7 @@ TEST(Bake, WritesTheTablesAndMatchesTheInProcessFirmwareBitForBit) {
   // The same inputs solved by the firmware core in this process: the emulator runs the same code.
   const scene::LoadResult loaded = scene::load_scene(o.scene);
   const scene::PatchMesh mesh = scene::mesh_scene(loaded.scene, {*o.patch_size});
-  FormFactorMethod m;
+  FormFactorMethod m = preset(Quality::normal).form_factors;
   m.samples = *o.ff_samples;
   const FormFactorScene ff_scene = form_factor_scene(mesh);
   const FormFactorMatrix f = compute_form_factors(ff_scene, m);

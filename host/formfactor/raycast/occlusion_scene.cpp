@@ -11,11 +11,13 @@
 namespace radbake::formfactor::raycast {
 namespace {
 
-// The trim at each end of a segment, relative to the scene's size. Float end points are off their
-// planes by about 6e-8 of the scene; with this trim a segment leaving its patch at more than about
-// 0.006 rad cannot cross a coplanar neighbour through that rounding. A real occluder this close to
-// an end point (1e-5 of the scene) is lost, which is far below the sampling error.
-constexpr double kRelativeTrim = 1e-5;
+// How far each end of a segment is lifted off its patch along the patch's normal, relative to the
+// scene's size. Float end points are off their planes by about 6e-8 of the scene; lifted by 170
+// times that, a segment cannot cross a coplanar neighbour of an end through that rounding, however
+// grazing its angle. A lifted end stays on the same side of every surface that meets the patch at
+// an angle (a block standing on a floor patch still hides it: the lifted point is inside the
+// block). What is lost is an occluder lying within 1e-5 of the scene in front of a patch.
+constexpr double kRelativeLift = 1e-5;
 
 // The pair whose segments a query traces: Embree hands the context back to the filter function,
 // which reads the pair from the struct the context begins.
@@ -42,7 +44,7 @@ void record_error(void* user, RTCError, const char* message) {
 // Fills a W-wide packet and runs the matching rtcOccluded.
 template <typename Packet, std::size_t W>
 void trace(RTCScene scene, PairContext& pair, std::span<const glm::dvec3> from, std::span<const glm::dvec3> to,
-           double trim, std::span<std::uint8_t> blocked,
+           const glm::dvec3& lift_from, const glm::dvec3& lift_to, std::span<std::uint8_t> blocked,
            void (*occluded)(const int*, RTCScene, RTCIntersectContext*, Packet*)) {
   alignas(64) Packet packet;
   alignas(64) int valid[W];
@@ -59,19 +61,18 @@ void trace(RTCScene scene, PairContext& pair, std::span<const glm::dvec3> from, 
     packet.tfar[k] = 0.0f;
     if (k >= from.size()) continue;
     blocked[k] = 0;
-    const glm::dvec3 d = to[k] - from[k];
-    const double length = glm::length(d);
-    const double t0 = trim / length, t1 = 1.0 - t0;
-    if (!(t1 > t0)) continue;  // shorter than twice the trim: nothing fits between the ends
+    const glm::dvec3 start = from[k] + lift_from;
+    const glm::dvec3 d = to[k] + lift_to - start;
+    if (!(glm::dot(d, d) > 0.0)) continue;  // the lifted ends meet: nothing lies between them
     valid[k] = -1;
-    packet.org_x[k] = static_cast<float>(from[k].x);
-    packet.org_y[k] = static_cast<float>(from[k].y);
-    packet.org_z[k] = static_cast<float>(from[k].z);
+    packet.org_x[k] = static_cast<float>(start.x);
+    packet.org_y[k] = static_cast<float>(start.y);
+    packet.org_z[k] = static_cast<float>(start.z);
     packet.dir_x[k] = static_cast<float>(d.x);
     packet.dir_y[k] = static_cast<float>(d.y);
     packet.dir_z[k] = static_cast<float>(d.z);
-    packet.tnear[k] = static_cast<float>(t0);
-    packet.tfar[k] = static_cast<float>(t1);
+    packet.tnear[k] = 0.0f;
+    packet.tfar[k] = 1.0f;
   }
   occluded(valid, scene, &pair.context, &packet);
   // Embree marks an occluded ray by setting its tfar to −∞.
@@ -82,7 +83,7 @@ void trace(RTCScene scene, PairContext& pair, std::span<const glm::dvec3> from, 
 }  // namespace
 
 OcclusionScene::OcclusionScene(const FormFactorScene& scene, double scale, int build_threads)
-    : trim_(kRelativeTrim * scale) {
+    : lift_(kRelativeLift * scale) {
   const std::string config = build_threads > 0 ? "threads=" + std::to_string(build_threads) : "";
   device_.reset(rtcNewDevice(config.c_str()));
   if (!device_) throw std::runtime_error("Embree: cannot create a device (error " +
@@ -102,6 +103,8 @@ OcclusionScene::OcclusionScene(const FormFactorScene& scene, double scale, int b
     }
   };
   for (std::size_t i = 0; i < scene.patches.size(); ++i) add(scene.patches[i], static_cast<std::int32_t>(i));
+  normals_.reserve(scene.patches.size());
+  for (const PatchPolygon& p : scene.patches) normals_.push_back(p.normal);
   for (const PatchPolygon& o : scene.occluders) add(o, -1);
 
   scene_.reset(rtcNewScene(device_.get()));
@@ -141,12 +144,17 @@ void OcclusionScene::blocked(std::span<const glm::dvec3> from, std::span<const g
   pair.owner = owner_.data();
   pair.ignore_a = ignore_a;
   pair.ignore_b = ignore_b;
+  auto lift = [&](int patch) {
+    return patch >= 0 && static_cast<std::size_t>(patch) < normals_.size() ? lift_ * normals_[static_cast<std::size_t>(patch)]
+                                                                           : glm::dvec3(0.0);
+  };
+  const glm::dvec3 lift_from = lift(ignore_a), lift_to = lift(ignore_b);
   if (from.size() <= 4)
-    trace<RTCRay4, 4>(scene_.get(), pair, from, to, trim_, out, rtcOccluded4);
+    trace<RTCRay4, 4>(scene_.get(), pair, from, to, lift_from, lift_to, out, rtcOccluded4);
   else if (from.size() <= 8)
-    trace<RTCRay8, 8>(scene_.get(), pair, from, to, trim_, out, rtcOccluded8);
+    trace<RTCRay8, 8>(scene_.get(), pair, from, to, lift_from, lift_to, out, rtcOccluded8);
   else
-    trace<RTCRay16, 16>(scene_.get(), pair, from, to, trim_, out, rtcOccluded16);
+    trace<RTCRay16, 16>(scene_.get(), pair, from, to, lift_from, lift_to, out, rtcOccluded16);
 }
 
 }  // namespace radbake::formfactor::raycast

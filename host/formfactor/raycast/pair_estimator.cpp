@@ -32,6 +32,12 @@ void jittered(const PolygonSampler& sampler, int k, PairRandom& random, std::vec
 
 }  // namespace
 
+bool is_perfect_square(int samples) {
+  if (samples < 1) return false;
+  const int k = static_cast<int>(std::lround(std::sqrt(static_cast<double>(samples))));
+  return k * k == samples;
+}
+
 PairEstimator::PairEstimator(std::span<const PreparedPatch> patches, const OcclusionScene& occlusion, int samples,
                              std::uint32_t seed, double scale)
     : patches_(patches),
@@ -42,9 +48,19 @@ PairEstimator::PairEstimator(std::span<const PreparedPatch> patches, const Occlu
       plane_tolerance_(kRelativePlaneTolerance * scale) {}
 
 double PairEstimator::estimate(int i, int j) {
+  const SampleSums s = sample(i, j);
+  return s.area_share * s.visible / samples_;
+}
+
+double PairEstimator::visible_fraction(int i, int j) {
+  const SampleSums s = sample(i, j);
+  return s.unoccluded > 0.0 ? s.visible / s.unoccluded : 1.0;
+}
+
+PairEstimator::SampleSums PairEstimator::sample(int i, int j) {
   const PreparedPatch& pi = patches_[static_cast<std::size_t>(i)];
   const PreparedPatch& pj = patches_[static_cast<std::size_t>(j)];
-  if (pi.polygon.area() == 0.0 || pj.polygon.area() == 0.0) return 0.0;
+  if (pi.polygon.area() == 0.0 || pj.polygon.area() == 0.0) return {};
 
   // Only the part of each patch in front of the other's plane takes part (cos θ > 0 on both ends).
   // Wholly on or behind: zero without rays. Straddling: sample the clipped part, so that no sample
@@ -54,7 +70,7 @@ double PairEstimator::estimate(int i, int j) {
   const PlaneSide side_i = exact::plane_side(pi.polygon.vertices(), pj.polygon.plane(), plane_tolerance_);
   if (side_j == PlaneSide::behind_or_on || side_i == PlaneSide::behind_or_on) {
     ++counters_.facing_away;
-    return 0.0;
+    return {};
   }
   PolygonSampler clipped_sampler_i, clipped_sampler_j;
   const PolygonSampler* sampler_i = &pi.sampler;
@@ -62,14 +78,14 @@ double PairEstimator::estimate(int i, int j) {
   double area_share = 1.0;  // of i, in front of j's plane
   if (side_i == PlaneSide::straddles) {
     exact::clip_to_front(pi.polygon.vertices(), pj.polygon.plane(), plane_tolerance_, clipped_i_);
-    if (clipped_i_.size() < 3) return 0.0;
+    if (clipped_i_.size() < 3) return {};
     area_share = exact::polygon_area(clipped_i_) / pi.polygon.area();
     clipped_sampler_i = PolygonSampler(clipped_i_);
     sampler_i = &clipped_sampler_i;
   }
   if (side_j == PlaneSide::straddles) {
     exact::clip_to_front(pj.polygon.vertices(), pi.polygon.plane(), plane_tolerance_, clipped_j_);
-    if (clipped_j_.size() < 3) return 0.0;
+    if (clipped_j_.size() < 3) return {};
     clipped_sampler_j = PolygonSampler(clipped_j_);
     sampler_j = &clipped_sampler_j;
   }
@@ -79,7 +95,8 @@ double PairEstimator::estimate(int i, int j) {
   jittered(*sampler_i, strata_, random, from_);
   jittered(*sampler_j, strata_, random, targets_);
 
-  double sum = 0.0;
+  SampleSums sums;
+  sums.area_share = area_share;
   bool traced = false;
   blocked_.resize(OcclusionScene::kMaxPacket);
   for (const glm::dvec3& p : from_) {
@@ -108,10 +125,11 @@ double PairEstimator::estimate(int i, int j) {
     counters_.rays += targets_.size();
     // All weights 0 only for points of j on i's plane or p on j's plane, which the clipping and the
     // open jitter keep away; the kernel then says what p sees.
-    sum += kernel * (total > 0.0 ? seen / total : 1.0);
+    sums.visible += kernel * (total > 0.0 ? seen / total : 1.0);
+    sums.unoccluded += kernel;
   }
   if (traced) ++counters_.traced;
-  return area_share * sum / samples_;
+  return sums;
 }
 
 }  // namespace radbake::formfactor::raycast

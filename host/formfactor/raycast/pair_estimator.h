@@ -31,6 +31,9 @@ struct PairCounters {
   std::uint64_t rays = 0;
 };
 
+// samples_per_pair as the estimator takes it: a positive perfect square (k × k strata).
+bool is_perfect_square(int samples);
+
 class PairEstimator {
  public:
   // samples: a perfect square. `scale`: the scene's size, for the plane tolerance. All references
@@ -41,9 +44,22 @@ class PairEstimator {
   // F_ij, i < j, for the directed pair i → j (the caller derives F_ji by reciprocity).
   double estimate(int i, int j);
 
+  // The kernel-weighted visible fraction of the pair from the same samples as estimate(): the
+  // estimate over its unoccluded counterpart, Σ_k F(dA_k → j) V_k / Σ_k F(dA_k → j). Exactly 1 when
+  // no ray is blocked, 0 when every one is; 1 when no sample sees j at all (nothing was found in
+  // the way). What the high method multiplies the exact area-to-area factor by.
+  double visible_fraction(int i, int j);
+
   const PairCounters& counters() const { return counters_; }
 
  private:
+  // The sums over the sample points on i of one pair: Σ kernel · visible share and Σ kernel, and
+  // the share of i's area they stand for (all 0 for a pair that cannot see itself).
+  struct SampleSums {
+    double visible = 0.0, unoccluded = 0.0, area_share = 0.0;
+  };
+  SampleSums sample(int i, int j);
+
   std::span<const PreparedPatch> patches_;
   const OcclusionScene& occlusion_;
   int strata_;  // per side: samples = strata²

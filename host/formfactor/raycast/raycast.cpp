@@ -19,19 +19,9 @@
 #include "formfactor/row_scheduler.h"
 
 namespace radbake::formfactor {
-namespace {
-
-bool perfect_square(int n) {
-  if (n < 1) return false;
-  const int k = static_cast<int>(std::lround(std::sqrt(static_cast<double>(n))));
-  return k * k == n;
-}
-
-}  // namespace
-
 FormFactorMatrix raycast_form_factors(const FormFactorScene& scene, const RaycastOptions& options,
                                       RaycastStats* stats) {
-  if (!perfect_square(options.samples_per_pair))
+  if (!raycast::is_perfect_square(options.samples_per_pair))
     throw std::invalid_argument("raycast samples_per_pair must be a positive perfect square (k × k strata), not " +
                                 std::to_string(options.samples_per_pair));
   if (options.threads < 0) throw std::invalid_argument("raycast threads must be 0 (all) or more");

@@ -91,6 +91,23 @@ inline FormFactorScene closed_cube(int k) {
   return s;
 }
 
+// A box [x0, x1] × [y0, y1] × [0, height] standing on the floor z = 0, its five faces (no bottom:
+// it rests on the floor) facing outwards, each cut into k × k patches, appended to `s` in the order
+// top, x = x0, x = x1, y = y0, y = y1. Returns the index of its first patch.
+inline int add_box_on_floor(FormFactorScene& s, double x0, double x1, double y0, double y1, double height, int k) {
+  const int first = static_cast<int>(s.patches.size());
+  const double dx = x1 - x0, dy = y1 - y0;
+  auto add = [&](const glm::dvec3& o, const glm::dvec3& u, const glm::dvec3& v) {
+    for (PatchPolygon& p : grid(o, u, v, k)) s.patches.push_back(std::move(p));
+  };
+  add({x0, y0, height}, {dx, 0, 0}, {0, dy, 0});  // top, +z
+  add({x0, y0, 0}, {0, 0, height}, {0, dy, 0});   // −x
+  add({x1, y0, 0}, {0, dy, 0}, {0, 0, height});   // +x
+  add({x0, y0, 0}, {dx, 0, 0}, {0, 0, height});   // −y
+  add({x0, y1, 0}, {0, 0, height}, {dx, 0, 0});   // +y
+  return first;
+}
+
 // The scene with every vertex moved by `map` (a rigid motion, so orientations are kept) and the
 // patches' normals, centroids and areas recomputed.
 template <typename Map>

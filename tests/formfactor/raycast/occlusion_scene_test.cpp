@@ -51,8 +51,22 @@ TEST(OcclusionScene, ThePairsOwnPatchesNeverBlock) {
 TEST(OcclusionScene, GrazingStartOverACoplanarNeighbourIsNotAHit) {
   const OcclusionScene o(scene(), 2.0, 0);
   // From patch 0 just inside its edge x = 1 to a point far along, low over patch 2 (coplanar with
-  // patch 0): the segment leaves the plane at once; the trim keeps rounding from hitting patch 2.
+  // patch 0): the segment leaves the plane at once; the lift keeps rounding from hitting patch 2.
   EXPECT_EQ(query(o, {{0.999, 0.5, 0}}, {{1.9, 0.5, 0.05}}, 0, 1), (std::vector<std::uint8_t>{0}));
+}
+
+TEST(OcclusionScene, APointUnderABlockNextToItsEdgeIsHidden) {
+  // A floor (patch 0), a wall at x = −1 facing it (patch 1), and a block standing on the floor over
+  // x 0.25 … 0.75. From a floor point 1e-7 inside the block's edge, low towards the wall: the lifted
+  // start is still inside the block, so its face x = 0.25 hides the wall. (A segment trimmed at its
+  // ends, as before, started outside the block and got through.)
+  FormFactorScene s;
+  s.patches.push_back(testing::make_patch(testing::parallelogram({-1, 0, 0}, {2, 0, 0}, {0, 1, 0})));
+  s.patches.push_back(testing::make_patch(testing::parallelogram({-1, 0, 0}, {0, 1, 0}, {0, 0, 1})));
+  testing::add_box_on_floor(s, 0.25, 0.75, 0.25, 0.75, 0.5, 1);
+  const OcclusionScene o(s, 3.0, 0);
+  EXPECT_EQ(query(o, {{0.25 + 1e-7, 0.5, 0}}, {{-1, 0.5, 0.05}}, 0, 1), (std::vector<std::uint8_t>{1}));
+  EXPECT_EQ(query(o, {{0.25 - 1e-7, 0.5, 0}}, {{-1, 0.5, 0.05}}, 0, 1), (std::vector<std::uint8_t>{0}));
 }
 
 TEST(OcclusionScene, EveryPacketWidthGivesTheSameAnswers) {

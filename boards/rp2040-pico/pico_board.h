@@ -1,0 +1,28 @@
+// What the Pico's drivers give its main loop (main.cpp): bring-up, the board's identity and the
+// USB controller's event pump. The constants that describe the board are in board.h.
+#pragma once
+
+#include <stdint.h>
+
+namespace radbake::board {
+
+// The 12 MHz crystal through PLL_SYS to clk_sys (125 MHz) and through PLL_USB to clk_usb
+// (48 MHz); then the USB controller taken out of reset.
+void clocks_init();
+
+// The flash chip's 64-bit unique id (command 4Bh), read once at start-up: the serial number.
+// The RP2040 itself has no per-chip id (its CHIP_ID register names the part and revision only).
+inline constexpr uint8_t kUniqueIdBytes = 8;
+void read_flash_unique_id(uint8_t (&id)[kUniqueIdBytes]);
+
+// 32 bits from the ring oscillator's random bit: a session id that differs on every boot.
+uint32_t random_word();
+
+// Delivers every event the USB controller has raised to the stack (usbd_event); returns at once
+// when there is none. The main loop calls it each turn: the stack runs in one context, this one.
+void usb_poll();
+
+// Sleeps until the USB controller raises an event (its interrupt pending, never taken).
+void usb_wait();
+
+}  // namespace radbake::board
