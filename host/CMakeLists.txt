@@ -41,4 +41,5 @@ set_source_files_properties(target/qemu_target.cpp PROPERTIES
 radbake_warnings(radbake_host)
 
 add_subdirectory(bake)
+add_subdirectory(bench)
 add_subdirectory(cli)

@@ -1,11 +1,14 @@
-// The emulator board's main: the firmware's session over stdin/stdout, a pseudo-terminal or a
-// TCP socket on loopback.
+// The emulator board's main: the firmware's session over stdin/stdout, a pseudo-terminal, a
+// TCP socket on loopback, or the firmware's USB device stack served over usb-redir.
 //
-//   radbake-emulator [--profile 16k|64k|264k] [--arena-bytes N] [--link stdio|pty|tcp:PORT]
-//                    [--session ID]
+//   radbake-emulator [--profile 16k|64k|264k] [--arena-bytes N]
+//                    [--link stdio|pty|tcp:PORT|usbredir:PORT] [--session ID]
 //
 // With --link pty it prints the terminal's path on stderr ("pty: /dev/pts/N"); with tcp it
 // listens on 127.0.0.1:PORT (0: any free port, printed as "tcp: PORT") and serves one host.
+// usbredir:PORT listens the same way ("usbredir: PORT") for one usb-redir peer, such as QEMU's
+// `-chardev socket,id=C,host=127.0.0.1,port=PORT -device usb-redir,chardev=C`: the board is the
+// server, as with tcp, so a port of 0 cannot race, and QEMU, started after it, connects.
 #include <fcntl.h>
 #include <netinet/in.h>
 #include <poll.h>
@@ -24,6 +27,10 @@
 
 #include "board.h"
 #include "session/session.h"
+#include "usb/descriptors.h"
+#include "usb/usbd.h"
+#include "usb_link.h"
+#include "usbredir_dcd.h"
 
 namespace {
 
@@ -37,7 +44,7 @@ struct Options {
 
 [[noreturn]] void usage(const char* why) {
   std::fprintf(stderr, "radbake-emulator: %s\nusage: radbake-emulator [--profile 16k|64k|264k] [--arena-bytes N] "
-                       "[--link stdio|pty|tcp:PORT] [--session ID]\n", why);
+                       "[--link stdio|pty|tcp:PORT|usbredir:PORT] [--session ID]\n", why);
   std::exit(2);
 }
 
@@ -91,6 +98,28 @@ void write_all(void* context, const uint8_t* bytes, size_t length) {
   }
 }
 
+// Listens on 127.0.0.1:port (0: any free one), says which on stderr ("label: PORT") and accepts
+// one peer.
+int accept_one(int port, const char* label) {
+  const int listener = ::socket(AF_INET, SOCK_STREAM | SOCK_CLOEXEC, 0);
+  const int yes = 1;
+  ::setsockopt(listener, SOL_SOCKET, SO_REUSEADDR, &yes, sizeof yes);
+  sockaddr_in address{};
+  address.sin_family = AF_INET;
+  address.sin_addr.s_addr = htonl(INADDR_LOOPBACK);  // loopback only, never another host
+  address.sin_port = htons(static_cast<uint16_t>(port));
+  if (::bind(listener, reinterpret_cast<sockaddr*>(&address), sizeof address) != 0 || ::listen(listener, 1) != 0)
+    usage(("cannot listen on 127.0.0.1:" + std::to_string(port)).c_str());
+  socklen_t length = sizeof address;
+  ::getsockname(listener, reinterpret_cast<sockaddr*>(&address), &length);
+  std::fprintf(stderr, "%s: %d\n", label, ntohs(address.sin_port));
+  std::fflush(stderr);
+  const int connection = ::accept4(listener, nullptr, nullptr, SOCK_CLOEXEC);
+  ::close(listener);
+  if (connection < 0) usage("accept failed");
+  return connection;
+}
+
 Link open_link(const std::string& spec) {
   if (spec == "stdio") return {STDIN_FILENO, STDOUT_FILENO};
   if (spec == "pty") {
@@ -107,23 +136,7 @@ Link open_link(const std::string& spec) {
     return {master, master};
   }
   if (spec.rfind("tcp:", 0) == 0) {
-    const int port = std::atoi(spec.c_str() + 4);
-    const int listener = ::socket(AF_INET, SOCK_STREAM | SOCK_CLOEXEC, 0);
-    const int yes = 1;
-    ::setsockopt(listener, SOL_SOCKET, SO_REUSEADDR, &yes, sizeof yes);
-    sockaddr_in address{};
-    address.sin_family = AF_INET;
-    address.sin_addr.s_addr = htonl(INADDR_LOOPBACK);  // loopback only, never another host
-    address.sin_port = htons(static_cast<uint16_t>(port));
-    if (::bind(listener, reinterpret_cast<sockaddr*>(&address), sizeof address) != 0 || ::listen(listener, 1) != 0)
-      usage(("cannot listen on 127.0.0.1:" + std::to_string(port)).c_str());
-    socklen_t length = sizeof address;
-    ::getsockname(listener, reinterpret_cast<sockaddr*>(&address), &length);
-    std::fprintf(stderr, "tcp: %d\n", ntohs(address.sin_port));
-    std::fflush(stderr);
-    const int connection = ::accept4(listener, nullptr, nullptr, SOCK_CLOEXEC);
-    ::close(listener);
-    if (connection < 0) usage("accept failed");
+    const int connection = accept_one(std::atoi(spec.c_str() + 4), "tcp");
     return {connection, connection};
   }
   usage(("unknown link " + spec).c_str());
@@ -137,11 +150,49 @@ uint32_t boot_session(uint32_t requested) {
   return mixed == 0 ? 1 : mixed;  // 0 means "no session yet" on the wire
 }
 
+// The serial number: the board's "unique id" is "RBEM" and its port, so an emulator started again
+// on the same port keeps its serial and two on different ports differ.
+uint8_t g_usb_id[6] = {'R', 'B', 'E', 'M'};
+emulator::UsbLink g_usb_link;
+
+// The session behind the USB stack, the stack behind usb-redir: the loop a USB board runs, with
+// usb_link_turn standing in for the controller's interrupt. The peer hanging up is the device
+// unplugged: like the other links, the board then exits.
+int serve_usbredir(const Options& options, int port) {
+  const int connection = accept_one(port, "usbredir");
+  sockaddr_in address{};
+  socklen_t length = sizeof address;
+  ::getsockname(connection, reinterpret_cast<sockaddr*>(&address), &length);
+  g_usb_id[4] = static_cast<uint8_t>(ntohs(address.sin_port) >> 8);
+  g_usb_id[5] = static_cast<uint8_t>(ntohs(address.sin_port));
+  static const fw::usb::UsbIdentity usb{"radbake emulator",
+                                        fw::usb::bcd_release(fw::kFirmwareMajor, fw::kFirmwareMinor, fw::kFirmwarePatch),
+                                        g_usb_id, sizeof g_usb_id};
+  emulator::usbredir_attach(connection);
+  fw::usb::usbd_init(usb);
+
+  const fw::SessionIdentity identity{emulator::kTargetName, fw::kFirmwareMajor, fw::kFirmwareMinor,
+                                     fw::kFirmwarePatch, RADBAKE_BUILD_ID, protocol::LinkKind::usb_bulk,
+                                     boot_session(options.session)};
+  const fw::SessionMemory memory{g_arena, options.profile.arena_bytes, g_receive, g_scratch, g_answer,
+                                 options.profile.max_payload};
+  fw::session_init(g_session, identity, memory, emulator::usb_link_writer(g_usb_link));
+  for (;;) {
+    const bool busy = g_session.state == protocol::TargetState::solving;
+    const int wait = emulator::usbredir_wait_ms();
+    pollfd p{connection, emulator::usbredir_poll_events(), 0};
+    if (::poll(&p, 1, busy ? 0 : wait >= 0 ? wait : 1000) < 0 && errno != EINTR) return 1;
+    if (!emulator::usb_link_turn(g_usb_link, g_session)) return 0;  // the peer unplugged the device
+    if (busy) fw::session_poll(g_session, 8);
+  }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   ::signal(SIGPIPE, SIG_IGN);
   const Options options = parse(argc, argv);
+  if (options.link.rfind("usbredir:", 0) == 0) return serve_usbredir(options, std::atoi(options.link.c_str() + 9));
   Link link = open_link(options.link);
 
   const fw::SessionIdentity identity{emulator::kTargetName, fw::kFirmwareMajor, fw::kFirmwareMinor,

@@ -38,9 +38,9 @@ BakeSettings preset(Quality quality) {
       s.tolerance = 1e-4;
       break;
     case Quality::high:
-      s.patches_per_extent = 24;
+      s.patches_per_extent = 20;
       s.form_factors.name = "high";
-      s.form_factors.samples = 64;
+      s.form_factors.samples = 16;
       s.form_factor_bits = 16;
       s.tolerance = 1e-5;
       break;

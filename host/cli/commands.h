@@ -14,5 +14,6 @@ void add_devices_command(CLI::App& app);
 void add_scene_command(CLI::App& app);
 void add_formfactors_command(CLI::App& app);
 void add_bake_command(CLI::App& app);
+void add_bench_command(CLI::App& app);
 
 }  // namespace radbake::cli

@@ -11,6 +11,7 @@ int main(int argc, char** argv) {
   radbake::cli::add_scene_command(app);
   radbake::cli::add_formfactors_command(app);
   radbake::cli::add_bake_command(app);
+  radbake::cli::add_bench_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -1,0 +1,17 @@
+# radbake bench as a library: the sweep, the reference and double-precision solve, the error
+# metrics, the Pareto front, and the CSV, markdown and plot writers (the CLI command only joins them).
+find_package(nlohmann_json 3 REQUIRED)
+add_library(radbake_benchsweep STATIC
+  sweep.cpp
+  patch_field.cpp
+  field_error.cpp
+  pareto.cpp
+  bench_table.cpp
+  run_program.cpp
+  bake_point.cpp
+  double_solve.cpp
+  pareto_plot.cpp
+)
+target_include_directories(radbake_benchsweep PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
+target_link_libraries(radbake_benchsweep PUBLIC radbake_bake radbake_host radbake_formfactor radbake_scene nlohmann_json::nlohmann_json)
+radbake_warnings(radbake_benchsweep)

@@ -1,0 +1,55 @@
+#include "bench/double_solve.h"
+
+#include <chrono>
+#include <stdexcept>
+
+#include "bake/solve_problem.h"
+#include "formfactor/from_mesh.h"
+#include "reference/reference_solver.h"
+#include "scene/load_scene.h"
+#include "scene/mesher.h"
+
+namespace radbake::bench {
+
+namespace {
+using Clock = std::chrono::steady_clock;
+double seconds_since(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
+}  // namespace
+
+double scene_extent(const std::filesystem::path& scene) { return scene::load_scene(scene).scene.extent(); }
+
+DoubleSolve solve_in_double(const std::filesystem::path& scene_path, const DoubleSolveSpec& spec) {
+  DoubleSolve out;
+  auto start = Clock::now();
+  const scene::LoadResult loaded = scene::load_scene(scene_path);
+  const scene::Scene& scene = loaded.scene;
+  out.extent = scene.extent();
+  out.seconds.load = seconds_since(start);
+
+  start = Clock::now();
+  const scene::PatchMesh mesh = scene::mesh_scene(scene, {spec.patch_size});
+  const FormFactorScene ff_scene = form_factor_scene(mesh);
+  out.seconds.mesh = seconds_since(start);
+
+  start = Clock::now();
+  const FormFactorMatrix f = compute_form_factors(ff_scene, spec.form_factors);
+  out.seconds.form_factors = seconds_since(start);
+
+  start = Clock::now();
+  std::vector<int> solved(mesh.patches.size());
+  for (std::size_t k = 0; k < solved.size(); ++k) solved[k] = static_cast<int>(k);
+  const RadiosityProblem problem = bake::solve_problem(scene, mesh, f, solved);
+  ReferenceOptions options;
+  options.tolerance = spec.tolerance;
+  const ReferenceResult r = make_reference_solver(spec.solver)->solve(problem, options);
+  out.seconds.solve = seconds_since(start);
+  if (!r.converged)
+    throw std::runtime_error(scene_path.string() + ": the " + spec.solver + " solve did not reach " + std::to_string(spec.tolerance) +
+                             " in " + std::to_string(r.row_ops) + " row operations");
+  out.row_ops = r.row_ops;
+  out.converged = r.converged;
+  out.field = patch_field(mesh, bake::patch_radiosity(scene, mesh, solved, problem.channel_count, r.radiosity));
+  return out;
+}
+
+}  // namespace radbake::bench

@@ -1,0 +1,20 @@
+# radbake bench: its library parts on hand-made inputs (own binary), and the command end to end.
+add_executable(radbake_benchsweep_tests
+  pareto_test.cpp
+  field_error_test.cpp
+  bench_table_test.cpp
+  patch_field_test.cpp
+)
+target_link_libraries(radbake_benchsweep_tests PRIVATE radbake_benchsweep GTest::gtest_main)
+radbake_warnings(radbake_benchsweep_tests)
+gtest_discover_tests(radbake_benchsweep_tests DISCOVERY_TIMEOUT 60)
+
+# The quick sweep as CI runs it: the command works and writes a CSV with the header and one row per
+# point (its figures are not asserted: they are measurements).
+set(_bench_out ${CMAKE_CURRENT_BINARY_DIR}/bench-quick)
+add_test(NAME cli_bench_quick_sweep_runs
+  COMMAND radbake bench ${PROJECT_SOURCE_DIR}/scenes/cornell-box.obj --quick --out ${_bench_out})
+set_tests_properties(cli_bench_quick_sweep_runs PROPERTIES FIXTURES_SETUP bench_quick TIMEOUT 120)
+add_test(NAME cli_bench_quick_sweep_writes_the_csv
+  COMMAND ${CMAKE_COMMAND} -DCSV=${_bench_out}/bench.csv -DROWS=4 -P ${CMAKE_CURRENT_SOURCE_DIR}/check_bench_csv.cmake)
+set_tests_properties(cli_bench_quick_sweep_writes_the_csv PROPERTIES FIXTURES_REQUIRED bench_quick)

@@ -1,0 +1,23 @@
+# The emulator's usb-redir controller driver against a usb-redir guest parser in the same process.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(usbredirparser REQUIRED IMPORTED_TARGET libusbredirparser-0.5)
+add_executable(radbake_usbredir_tests guest.cpp usbredir_dcd_test.cpp)
+# tests/ for "usbredir/guest.h", host/ for the host's HID report framing the test speaks.
+target_include_directories(radbake_usbredir_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests ${PROJECT_SOURCE_DIR}/host)
+target_link_libraries(radbake_usbredir_tests PRIVATE radbake_emulator_usb radbake_transport PkgConfig::usbredirparser
+                                                     GTest::gtest_main)
+radbake_warnings(radbake_usbredir_tests)
+gtest_discover_tests(radbake_usbredir_tests DISCOVERY_TIMEOUT 60)
+
+# End to end: a Linux guest under qemu-system-x86_64 enumerates the emulator's USB device over
+# usb-redir; `radbake devices` inside it handshakes over usb and hid, and bakes through each match
+# the direct link bit for bit (scripts/usb-guest-test; about 20-45 s under TCG on two busy
+# cores). Only where QEMU, a kernel and busybox are installed, and not in sanitizer builds, whose
+# tools would run under ASan inside the emulated CPU (the release run covers the path).
+find_program(RADBAKE_QEMU_X86 qemu-system-x86_64)
+file(GLOB _guest_kernels /boot/vmlinuz-*)
+if(RADBAKE_QEMU_X86 AND _guest_kernels AND EXISTS /bin/busybox AND TARGET radbake AND NOT CMAKE_CXX_FLAGS MATCHES "sanitize")
+  add_test(NAME usb_guest_enumerates_lists_and_bakes_over_usb_and_hid
+    COMMAND ${PROJECT_SOURCE_DIR}/scripts/usb-guest-test ${CMAKE_BINARY_DIR})
+  set_tests_properties(usb_guest_enumerates_lists_and_bakes_over_usb_and_hid PROPERTIES TIMEOUT 170 RUN_SERIAL TRUE)
+endif()
