@@ -47,12 +47,12 @@ Sweep make_sweep(bool quick) {
   s.reference.patches_per_extent = 24;
   s.reference.form_factors = most_accurate_method(16);
   s.points = {preset_point("draft"), preset_point("normal"), preset_point("high")};
-  for (const char* samples : {"4", "16", "64"})
+  // 64 samples is 4,096 rays a pair: minutes at normal's 1,936 patches, past the sweep's budget.
+  for (const char* samples : {"4", "16"})
     s.points.push_back(knob_point("raycast samples", "--ff-samples", samples, {"--ff-method", "raycast"}));
   for (const char* res : {"32", "128"})
     s.points.push_back(knob_point("hemicube resolution", "--ff-resolution", res, {"--ff-method", "hemicube"}));
-  for (const char* samples : {"4", "64"})
-    s.points.push_back(knob_point("high samples", "--ff-samples", samples, {"--ff-method", "high"}));
+  s.points.push_back(knob_point("high samples", "--ff-samples", "4", {"--ff-method", "high"}));
   for (const double per_extent : {8.0, 20.0}) {
     const std::string n = std::to_string(static_cast<int>(per_extent));
     SweepPoint p{"patch-size-" + n, "patch size", "extent/" + n, "", {"--quality", "normal"}};

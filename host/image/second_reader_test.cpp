@@ -4,7 +4,6 @@
 #include <sys/wait.h>
 
 #include <cstdio>
-#include <regex>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -16,6 +15,9 @@ namespace radbake::image {
 namespace {
 
 using scene::testing::fresh_temp_dir;
+
+// The reader printed this text somewhere (plain search: the checks are of fixed phrases).
+bool says(const std::string& output, const std::string& text) { return output.find(text) != std::string::npos; }
 
 struct CommandResult {
   int status = -1;
@@ -47,9 +49,9 @@ TEST(SecondReader, PngcheckAcceptsTheFileAndSeesItsSizeAndSrgbChunk) {
   write_png_srgb(path, gradient(37, 11), ToneMap{});
   const CommandResult check = run(std::string(RADBAKE_PNGCHECK) + " -v '" + path.string() + "'");
   EXPECT_EQ(check.status, 0) << check.output;
-  EXPECT_TRUE(std::regex_search(check.output, std::regex("37 x 11 image, 24-bit RGB"))) << check.output;
-  EXPECT_TRUE(std::regex_search(check.output, std::regex("chunk sRGB"))) << check.output;
-  EXPECT_TRUE(std::regex_search(check.output, std::regex("No errors detected"))) << check.output;
+  EXPECT_TRUE(says(check.output, "37 x 11 image, 24-bit RGB")) << check.output;
+  EXPECT_TRUE(says(check.output, "chunk sRGB")) << check.output;
+  EXPECT_TRUE(says(check.output, "No errors detected")) << check.output;
 }
 
 TEST(SecondReader, PngcheckRejectsADamagedFile) {
@@ -69,9 +71,9 @@ TEST(SecondReader, ExrheaderSeesThreeFloatChannelsAndTheDataWindow) {
   const CommandResult check = run(std::string(RADBAKE_EXRHEADER) + " '" + path.string() + "'");
   EXPECT_EQ(check.status, 0) << check.output;
   for (const char* channel : {"B", "G", "R"})
-    EXPECT_TRUE(std::regex_search(check.output, std::regex(std::string("\\n\\s+") + channel + ", 32-bit floating-point"))) << check.output;
-  EXPECT_FALSE(std::regex_search(check.output, std::regex("\\n\\s+A, "))) << check.output;
-  EXPECT_TRUE(std::regex_search(check.output, std::regex("dataWindow \\(type box2i\\): \\(0 0\\) - \\(36 10\\)"))) << check.output;
+    EXPECT_TRUE(says(check.output, std::string(" ") + channel + ", 32-bit floating-point")) << check.output;
+  EXPECT_FALSE(says(check.output, " A, ")) << check.output;
+  EXPECT_TRUE(says(check.output, "dataWindow (type box2i): (0 0) - (36 10)")) << check.output;
 }
 
 }  // namespace
