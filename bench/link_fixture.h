@@ -5,9 +5,11 @@
 
 #include <filesystem>
 #include <memory>
+#include <numeric>
 #include <string>
 #include <vector>
 
+#include "bake/solve_problem.h"
 #include "formfactor/from_mesh.h"
 #include "formfactor/raycast/raycast.h"
 #include "radiosity_problem.h"
@@ -63,20 +65,9 @@ inline RadiosityProblem cornell_box_problem(double patch_size) {
   formfactor::RaycastOptions options;
   options.samples_per_pair = 4;
   const FormFactorMatrix f = formfactor::raycast_form_factors(form_factor_scene(mesh), options);
-  RadiosityProblem p;
-  p.patch_count = f.patch_count;
-  p.channel_count = 3;
-  p.form_factors = f.values;
-  for (const scene::Patch& patch : mesh.patches) {
-    const scene::Material& m = s.materials[static_cast<std::size_t>(patch.material)];
-    p.area.push_back(patch.area);
-    for (int c = 0; c < 3; ++c) {
-      p.reflectance.push_back(m.reflectance[c]);
-      p.emission.push_back(m.emission[c]);
-    }
-  }
-  p.validate();
-  return p;
+  std::vector<int> every_patch(mesh.patches.size());
+  std::iota(every_patch.begin(), every_patch.end(), 0);
+  return bake::solve_problem(s, mesh, f, every_patch);
 }
 
 }  // namespace radbake::bench

@@ -24,6 +24,10 @@ FormFactorMatrix exact_unoccluded_form_factors(const FormFactorScene& scene, con
       [&] {
         return [&](int i) {
           for (int j = i + 1; j < n; ++j) {
+            // A patch without area exchanges nothing; its contour integral is rounding noise and
+            // dividing it by the zero area would make inf or NaN. High skips such pairs alike.
+            if (!(scene.patches[static_cast<std::size_t>(i)].area > 0) || !(scene.patches[static_cast<std::size_t>(j)].area > 0))
+              continue;
             const double af = formfactor::exact::area_form_factor(prepared[static_cast<std::size_t>(i)],
                                                                   prepared[static_cast<std::size_t>(j)], options.quadrature);
             f(i, j) = af / scene.patches[static_cast<std::size_t>(i)].area;

@@ -71,6 +71,8 @@ FormFactorMatrix high_form_factors(const FormFactorScene& scene, const HighOptio
           for (int j = i + 1; j < n; ++j) {
             const std::size_t sj = static_cast<std::size_t>(j);
             const exact::PreparedPolygon& pj = prepared[sj].polygon;
+            // A patch without area exchanges nothing (see exact_matrix.cpp): no kernel, no ray.
+            if (!(scene.patches[si].area > 0) || !(scene.patches[sj].area > 0)) continue;
             double af = exact::area_form_factor(pi, pj, q);
             if (af == 0.0) continue;
             ++worker->exchanging;

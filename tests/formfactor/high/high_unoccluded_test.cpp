@@ -52,6 +52,26 @@ TEST(HighUnoccluded, AnOccluderBesideThePairCostsNoRay) {
   EXPECT_EQ(stats.rays, 0u);
 }
 
+TEST(HighUnoccluded, APatchWithoutAreaExchangesNothingInEitherMethod) {
+  // A square squashed to a segment on the floor of the open shell: its row and column are exactly
+  // zero in both methods (not 0 / 0), and the other rows are those of the shell without it.
+  FormFactorScene s = open_shell(3);
+  const FormFactorMatrix without = exact_unoccluded_form_factors(s);
+  PatchPolygon flat = s.patches[4];
+  for (glm::dvec3& v : flat.vertices) v.y = flat.centroid.y;  // all on one line across the patch
+  flat.area = 0.0;
+  s.patches.push_back(flat);
+  const int last = static_cast<int>(s.patches.size()) - 1;
+  expect_exact_and_rayless(s);
+  const FormFactorMatrix f = exact_unoccluded_form_factors(s);
+  for (int i = 0; i <= last; ++i) {
+    EXPECT_EQ(f(last, i), 0.0) << i;
+    EXPECT_EQ(f(i, last), 0.0) << i;
+    if (i == last) continue;
+    for (int j = 0; j < last; ++j) EXPECT_EQ(f(i, j), without(i, j)) << i << "," << j;
+  }
+}
+
 TEST(HighUnoccluded, ParametersAreChecked) {
   HighOptions o;
   o.samples_per_pair = 15;
