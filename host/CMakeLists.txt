@@ -25,6 +25,8 @@ add_library(radbake_host STATIC
   target/target_link.cpp
   target/remote_solve.cpp
   target/qemu_target.cpp
+  target/instruction_counts.cpp
+  target/counts_file.cpp
   io/atomic_file.cpp
   io/staged_directory.cpp
 )

@@ -67,10 +67,21 @@ Settings settle(const BakeOptions& o, const scene::Scene& scene) {
   return s;
 }
 
+// A counted and an uncounted bake solve alike, but their reports differ: not the same solve to reuse.
 std::string target_identity(const BakeOptions& o) {
   std::string id = o.target;
   for (const std::string& a : o.emulator_args) id += ' ' + a;
-  return id + " mode=" + std::to_string(static_cast<int>(o.mode));
+  return id + " mode=" + std::to_string(static_cast<int>(o.mode)) + (o.count_instructions ? " counted" : "");
+}
+
+// report["solve"]["instructions"]: what the target ran inside the session's solve polling.
+json instructions_report(const ShotInstructions& counted, int icount_shift) {
+  // Unsigned, as a count is (and as report.json's reader reads it back): a shot is never below the empty window.
+  return {{"total", static_cast<std::uint64_t>(counted.total())},
+          {"per_shot_median", counted.median()},
+          {"shots_counted", counted.per_shot.size()},
+          {"ticks_per_instruction", counted.ticks_per_instruction},
+          {"method", "QEMU -icount shift=" + std::to_string(icount_shift) + ", SysTick"}};
 }
 
 // Everything the solve's numbers depend on besides the form factors.
@@ -157,6 +168,8 @@ BakeResult Baker::bake(const BakeOptions& o) {
   BakeResult result;
   json& report = result.report;
   StageLog stages;
+  const TargetChoice target_choice{o.target, o.emulator_args, o.count_instructions};
+  check_target_choice(target_choice);  // a target that cannot do what is asked fails before the expensive stages
 
   // Load and mesh: always, they are how a re-bake learns what changed.
   auto start = Clock::now();
@@ -279,7 +292,7 @@ BakeResult Baker::bake(const BakeOptions& o) {
     if (!resident_ || resident_->identity != identity) {
       resident_ = std::make_unique<Resident>();
       resident_->identity = identity;
-      resident_->connection = std::make_unique<TargetConnection>(TargetChoice{o.target, o.emulator_args});
+      resident_->connection = std::make_unique<TargetConnection>(target_choice);
     }
     Resident& r = *resident_;
     TargetLink& link = r.connection->link();
@@ -331,6 +344,13 @@ BakeResult Baker::bake(const BakeOptions& o) {
                       {"frames_received", after.frames_received - before.frames_received},
                       {"retransmits", after.retransmits - before.retransmits},
                       {"timeouts", after.timeouts - before.timeouts}};
+    if (r.connection->counting()) {
+      // Its QEMU ends to complete the counts, so the next bake starts another (also when the count fails).
+      const std::unique_ptr<Resident> ended = std::move(resident_);
+      ended->scene.reset();
+      report["solve"]["instructions"] =
+          instructions_report(ended->connection->end_and_count(solution.report.shots), ended->connection->icount_shift());
+    }
     stages.add("solve", true, seconds_since(start), keep_matrix ? "materials only: form factors kept on the target" : nullptr);
     radiosity = patch_radiosity(scene, mesh, solved, problem.channel_count, solution.radiosity);
   }

@@ -31,6 +31,10 @@ struct BakeOptions {
   std::string target = "emulator";
   std::vector<std::string> emulator_args;  // e.g. {"--profile", "16k"}
   TargetMode mode = TargetMode::automatic;
+  // Count the target's instructions in the solve into report["solve"]["instructions"]; a qemu:
+  // target only (bake/target_connection.h). Its QEMU ends after the solve to complete the counts,
+  // so a kept Baker does not keep a counting target for the next bake.
+  bool count_instructions = false;
   Quality quality = Quality::normal;
   // Overrides of the preset; unset means the preset's value.
   std::optional<double> patch_size;  // scene units

@@ -42,6 +42,12 @@ void print_summary(const bake::BakeResult& r) {
                 j["target"]["name"].get<std::string>().c_str(), j["target"]["mode"].get<std::string>().c_str(),
                 j["solve"]["shots"].get<unsigned long long>(), j["solve"]["stop"].get<std::string>().c_str(),
                 j["solve"]["unshot_fraction"].get<double>(), j["solve"]["saturations"].get<unsigned long long>());
+  if (j.contains("solve") && j["solve"].contains("instructions")) {
+    const nlohmann::json& n = j["solve"]["instructions"];
+    std::printf("instructions in the solve: %lld over %llu shots, median %.0f a shot (%s)\n", n["total"].get<long long>(),
+                n["shots_counted"].get<unsigned long long>(), n["per_shot_median"].get<double>(),
+                n["method"].get<std::string>().c_str());
+  }
   std::string ran, reused;
   for (const auto& s : j["stages_ran"]) ran += (ran.empty() ? "" : ", ") + s.get<std::string>();
   for (const auto& s : j["stages_reused"]) reused += (reused.empty() ? "" : ", ") + s.get<std::string>();
@@ -85,6 +91,8 @@ void add_bake_command(CLI::App& app) {
   cmd->add_option("--target", o->bake.target,
                   "emulator (default), qemu:m3 or qemu:microbit (a Cortex-M image under QEMU), serial:DEVICE, tcp:HOST:PORT, "
                   "usb[:VID:PID[:SERIAL]] or hid[:VID:PID[:SERIAL]]");
+  cmd->add_flag("--count-instructions", o->bake.count_instructions,
+                "Count the instructions the target runs in the solve (QEMU -icount) into report.json; needs a qemu: target");
   cmd->add_option("--emulator-profile", o->profile, "The emulator's memory: 16k, 64k or 264k (default)")
       ->check(CLI::IsMember({"16k", "64k", "264k"}));
   cmd->add_option("--mode", o->mode, "auto (default), resident or streaming")->check(CLI::IsMember({"auto", "resident", "streaming"}));

@@ -7,6 +7,7 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -64,8 +65,8 @@ std::string hex(std::uint32_t value) {
 
 const std::vector<QemuBoard>& qemu_boards() {
   static const std::vector<QemuBoard> boards{
-      {"m3", "qemu-m3", "lm3s6965evb", "radbake-qemu-m3.elf"},
-      {"microbit", "qemu-microbit", "microbit", "radbake-qemu-microbit.elf"},
+      {"m3", "qemu-m3", "lm3s6965evb", "radbake-qemu-m3.elf", 50e6},                // the LM3S6965's PLL, 200 MHz / 4
+      {"microbit", "qemu-microbit", "microbit", "radbake-qemu-microbit.elf", 16e6},  // the nRF51's HFCLK
   };
   return boards;
 }
@@ -75,6 +76,8 @@ const QemuBoard* find_qemu_board(std::string_view name) {
     if (name == board.name) return &board;
   return nullptr;
 }
+
+double ticks_per_instruction(const QemuBoard& board, int shift) { return std::ldexp(board.core_clock_hz, shift) / 1e9; }
 
 std::string qemu_image_path(const QemuBoard& board) {
   const char* env = std::getenv("RADBAKE_QEMU_IMAGES_DIR");

@@ -27,7 +27,17 @@ struct QemuBoard {
   const char* folder;   // boards/<folder>, and the cross build's directory name
   const char* machine;  // qemu-system-arm -M
   const char* image;    // the ELF the board's build makes
+  double core_clock_hz;  // what its clock driver sets (boards/qemu-*/clock.cpp), which SysTick counts
 };
+
+// The -icount shift instructions are counted at: 2^8 ns per instruction gives SysTick 12.8 ticks
+// per instruction on the M3 (50 MHz) and 4.096 on the M0 (16 MHz), above the 2 that makes each
+// window's rounding exact (target/instruction_counts.h), with a 10^6-instruction calibration loop
+// still inside the 24-bit counter (boards/qemu-common/main.cpp).
+constexpr int kCountingIcountShift = 8;
+
+// SysTick ticks per instruction on `board` under -icount shift=`shift`: its core clock × 2^shift ns.
+double ticks_per_instruction(const QemuBoard& board, int shift);
 
 // The boards there are images for; nullptr for another name.
 const QemuBoard* find_qemu_board(std::string_view name);

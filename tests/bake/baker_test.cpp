@@ -16,12 +16,14 @@
 #include "formfactor/method.h"
 #include "scene/load_scene.h"
 #include "target/qemu_target.h"
+#include "bake_folder.h"
 #include "test_support.h"
 
 namespace radbake::bake {
 namespace {
 
 using scene::testing::fresh_temp_dir;
+using testing::radiosity_of;
 using scene::testing::project_scene;
 
 std::string read_text(const std::filesystem::path& p) {
@@ -61,16 +63,6 @@ std::filesystem::path cornell_with_red(const std::filesystem::path& dir, const s
   mtl.replace(at, old_red.size(), "Kd " + red);
   scene::testing::write_file(dir, "cornell-box.mtl", mtl);
   return dir / "cornell-box.obj";
-}
-
-// The radiosity a bake left in its folder's state, per patch.
-std::vector<glm::dvec3> radiosity_of(const std::filesystem::path& out) {
-  std::optional<BakeState> s = read_bake_state(out);
-  if (!s) {
-    ADD_FAILURE() << "no bake state in " << out;
-    return {};
-  }
-  return std::move(s->radiosity);
 }
 
 double total_red(const std::filesystem::path& out) {

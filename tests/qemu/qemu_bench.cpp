@@ -8,7 +8,7 @@
 //     factor is non-zero and every update moves B: the inner loop's ideal case) in the mode the
 //     image's capacity picks, runs
 //     SHOTS shots (tolerance 0, so the shot limit stops it) and converts the image's per-shot
-//     SysTick ticks into instructions (shot_counts.h). Only session_poll is inside a window: the
+//     SysTick ticks into instructions (target/instruction_counts.h). Only session_poll is inside a window: the
 //     link, the frames and the session's request handling are outside, so a shot's count is the
 //     solver's shot plus the session's few instructions of bookkeeping around it. Checks that
 //     SysTick runs at the board's core clock under -icount, that every shot was counted, and
@@ -19,15 +19,12 @@
 //     Times the resident upload (BEGIN_SCENE, PATCHES, every COLUMN) of the closed scene through
 //     the real session, RUNS fresh boots without -icount (as a bake runs), and gives the wire
 //     bytes sent per second of each and their median.
-#include <unistd.h>
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <filesystem>
-#include <fstream>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -35,20 +32,14 @@
 #include "bench_scenes.h"
 #include "fixed/fixed_solve.h"
 #include "scenes/analytic_scenes.h"
-#include "shot_counts.h"
 #include "solver/southwell.h"
+#include "target/counts_file.h"
+#include "target/instruction_counts.h"
 #include "target/qemu_target.h"
 #include "target/remote_solve.h"
 
 namespace radbake {
 namespace {
-
-// The core clock each board's clock driver sets (boards/qemu-*/clock.cpp), which SysTick counts.
-double core_clock_hz(const std::string& board) {
-  if (board == "m3") return 50e6;        // the LM3S6965's PLL, 200 MHz / 4
-  if (board == "microbit") return 16e6;  // the nRF51's HFCLK
-  throw std::invalid_argument("no core clock known for board '" + board + "'");
-}
 
 // A QEMU on a loaded two-core machine answers slowly: the tests' patience.
 constexpr LinkOptions kPatientLink{std::chrono::milliseconds(2000), 8};
@@ -113,29 +104,26 @@ std::uint64_t digest(const std::vector<std::int64_t>& values) {
 
 int count(const std::string& board, const std::string& scene, int patches, int shots, int shift) {
   const QuantisedScene q = bench_scene(scene, patches);
-  const std::filesystem::path dir = std::filesystem::temp_directory_path() / ("radbake-qemu-bench-" + std::to_string(::getpid()));
-  std::filesystem::create_directories(dir);
-  const std::string counts_file = (dir / "counts.txt").string();
-
+  const CountsFile counts_file;
   QemuOptions options;
   options.icount_shift = shift;
-  options.counts_file = counts_file;
+  options.counts_file = counts_file.path();
   RemoteSolveOptions solve;
   solve.tolerance = 0;
   solve.max_shots = static_cast<std::uint32_t>(shots);
   FixedSolveResult got;
   protocol::SolveMode mode{};
+  double expected_ratio = 0;
   {
     QemuMachine machine(QemuTarget{board}, options);
+    expected_ratio = ticks_per_instruction(machine.board(), shift);
     TargetLink link(machine, kPatientLink);
     link.handshake();
     RemoteScene remote(link, q);
     mode = remote.mode();
     got = remote.solve(solve);
   }  // QEMU is gone: the counts file is complete
-  std::ifstream in(counts_file);
-  const ShotCounts counts = parse_shot_counts(in, counts_file);
-  std::filesystem::remove_all(dir);
+  const ShotCounts counts = counts_file.read();
 
   FixedSolveOptions twin_options;
   twin_options.tolerance = 0;
@@ -144,15 +132,7 @@ int count(const std::string& board, const std::string& scene, int patches, int s
   const FixedSolveResult twin = solve_fixed(q, twin_options);
   if (got.radiosity_lsb != twin.radiosity_lsb || got.report.shots != twin.report.shots)
     throw std::runtime_error("qemu:" + board + " solved differently from the in-process solver: the counts are of another solve");
-  if (counts.shot_ticks.size() != got.report.shots || !counts.has_summary || counts.shots != got.report.shots)
-    throw std::runtime_error("qemu:" + board + " counted " + std::to_string(counts.shot_ticks.size()) + " windows for " +
-                             std::to_string(got.report.shots) + " shots");
-
-  const double expected_ratio = std::ldexp(core_clock_hz(board), shift) / 1e9;
-  const ShotInstructions shot = to_instructions(counts);
-  if (std::abs(shot.ticks_per_instruction / expected_ratio - 1) > 1e-4)
-    throw std::runtime_error("qemu:" + board + ": SysTick counted " + std::to_string(shot.ticks_per_instruction) +
-                             " ticks per instruction, not the core clock's " + std::to_string(expected_ratio));
+  const ShotInstructions shot = solve_instructions(counts, got.report.shots, expected_ratio, "qemu:" + board);
 
   const double n_shots = static_cast<double>(shot.per_shot.size());
   const double updates = n_shots * q.patch_count * q.channel_count;

@@ -1,6 +1,7 @@
 // The conversion of an image's SysTick windows into instructions: exact for every phase a window
-// can start at when there are more than 2 ticks per instruction, and refused when it cannot be.
-#include "shot_counts.h"
+// can start at when there are more than 2 ticks per instruction, and refused when it cannot be;
+// and the check that the counts are those of the solve the host ran.
+#include "target/instruction_counts.h"
 
 #include <gtest/gtest.h>
 
@@ -71,6 +72,62 @@ TEST(ShotCounts, UnreadableLinesAndAMissingCalibrationAreNamed) {
   }
   std::istringstream uncalibrated("radbake-shot ticks=0x00000010 \n");
   EXPECT_THROW(parse_shot_counts(uncalibrated, "counts.txt"), std::runtime_error);
+}
+
+TEST(ShotCounts, TheMedianIsOfTheShotsInstructions) {
+  ShotInstructions odd;
+  odd.per_shot = {900, 100, 500};
+  EXPECT_EQ(odd.median(), 500);
+  ShotInstructions even;
+  even.per_shot = {400, 100, 300, 1000};
+  EXPECT_EQ(even.median(), 350);  // between the middle two
+  EXPECT_EQ(ShotInstructions{}.median(), 0);
+}
+
+// counter_text's summary says 3 shots; a solve of 3 shots at 12.8 ticks per instruction is counted.
+TEST(ShotCounts, ASolvesCountsAreItsShotsAtTheBoardsClock) {
+  const std::vector<std::int64_t> shots{15449, 30642, 95828};
+  std::istringstream in(counter_text(12.8, 0.25, shots));
+  const ShotCounts counts = parse_shot_counts(in, "counts.txt");
+  const ShotInstructions got = solve_instructions(counts, 3, 12.8, "qemu:m3");
+  EXPECT_EQ(got.per_shot, shots);
+  EXPECT_EQ(got.median(), 30642);
+}
+
+std::string refusal(const ShotCounts& counts, std::uint32_t shots, double ratio) {
+  try {
+    solve_instructions(counts, shots, ratio, "qemu:m3");
+  } catch (const std::runtime_error& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(ShotCounts, CountsThatAreNotTheSolvesAreRefusedAsBroken) {
+  std::istringstream in(counter_text(12.8, 0.25, {1000, 2000, 3000}));
+  const ShotCounts counts = parse_shot_counts(in, "counts.txt");
+  // The host's solve took another number of shots than the image counted windows.
+  std::string why = refusal(counts, 4, 12.8);
+  EXPECT_NE(why.find("qemu:m3 counted 3 shot windows and its summary 3 shots for a solve of 4 shots"), std::string::npos) << why;
+  // A window per shot, but the solve's summary line is missing (the image did not finish it).
+  ShotCounts unfinished = counts;
+  unfinished.has_summary = false;
+  why = refusal(unfinished, 3, 12.8);
+  EXPECT_NE(why.find("no summary"), std::string::npos) << why;
+  // The summary disagrees with the windows.
+  ShotCounts disagreeing = counts;
+  disagreeing.shots = 2;
+  EXPECT_NE(refusal(disagreeing, 3, 12.8).find("broken"), std::string::npos);
+  // SysTick on another clock than the board's: the M0's 4.096 expected, 12.8 calibrated.
+  why = refusal(counts, 3, 4.096);
+  EXPECT_NE(why.find("not the core clock's 4.096"), std::string::npos) << why;
+  // A shot window shorter than the empty one (5 instructions): not a count of anything.
+  ShotCounts shorter = counts;
+  shorter.shot_ticks[1] = 12;  // about one instruction
+  why = refusal(shorter, 3, 12.8);
+  EXPECT_NE(why.find("qemu:m3: shot 2 counted -4 instructions, fewer than its empty window"), std::string::npos) << why;
+  // Within 10^-4 of the clock is the same clock.
+  EXPECT_EQ(refusal(counts, 3, 12.8 * (1 + 5e-5)), "");
 }
 
 }  // namespace

@@ -4,6 +4,9 @@
 // calibration measures, give or take one tick for where in a tick the window starts. With r above
 // 2 the nearest whole count is therefore the exact one; each shot is rounded on its own, which a
 // sum of ticks could not be, and a window that is not close to a whole count is refused.
+//
+// Used by `radbake bake --count-instructions` (bake/target_connection.h) and by the QEMU benchmark
+// (tests/qemu/qemu_bench.cpp, scripts/bench-qemu): one reading of the counters for both.
 #pragma once
 
 #include <cstdint>
@@ -32,10 +35,20 @@ struct ShotInstructions {
   std::vector<std::int64_t> per_shot;    // instructions inside session_poll, shot by shot
   double worst_rounding = 0;             // largest |ticks / r − nearest whole count| over the windows
   std::int64_t total() const;
+  double median() const;                 // of per_shot; 0 without shots
 };
 
 // Throws std::runtime_error when r is at most 2 (rounding could not be exact) or a window is
 // further than `limit` from a whole count.
 ShotInstructions to_instructions(const ShotCounts& counts, double limit = 0.4);
+
+// The instructions of the one solve an image ran since it booted, which took `shots` shots on the
+// host's word, at `expected_ticks_per_instruction` (the board's core clock × 2^shift ns). Throws
+// std::runtime_error naming `target` when the counts cannot be the solve's: a window per shot and
+// the end-of-solve summary saying as many, no shot shorter than the empty window, and the
+// calibrated ratio within 10^-4 of the expected one (else SysTick is not on the clock the
+// conversion assumes). A broken count is not a result.
+ShotInstructions solve_instructions(const ShotCounts& counts, std::uint32_t shots, double expected_ticks_per_instruction,
+                                    const std::string& target);
 
 }  // namespace radbake

@@ -1,5 +1,6 @@
-#include "shot_counts.h"
+#include "target/instruction_counts.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <numeric>
@@ -59,6 +60,15 @@ ShotCounts parse_shot_counts(std::istream& in, const std::string& where) {
 
 std::int64_t ShotInstructions::total() const { return std::accumulate(per_shot.begin(), per_shot.end(), std::int64_t{0}); }
 
+double ShotInstructions::median() const {
+  if (per_shot.empty()) return 0;
+  std::vector<std::int64_t> sorted = per_shot;
+  std::sort(sorted.begin(), sorted.end());
+  const std::size_t half = sorted.size() / 2;
+  if (sorted.size() % 2) return static_cast<double>(sorted[half]);
+  return (static_cast<double>(sorted[half - 1]) + static_cast<double>(sorted[half])) / 2;
+}
+
 ShotInstructions to_instructions(const ShotCounts& counts, double limit) {
   ShotInstructions out;
   out.ticks_per_instruction = static_cast<double>(counts.calibration_ticks) / counts.calibration_instructions;
@@ -80,6 +90,26 @@ ShotInstructions to_instructions(const ShotCounts& counts, double limit) {
     std::ostringstream what;
     what << "a window is " << out.worst_rounding << " instructions from a whole count (limit " << limit
          << "): the counter wrapped or the clock changed";
+    throw std::runtime_error(what.str());
+  }
+  return out;
+}
+
+ShotInstructions solve_instructions(const ShotCounts& counts, std::uint32_t shots, double expected_ticks_per_instruction,
+                                    const std::string& target) {
+  if (counts.shot_ticks.size() != shots || !counts.has_summary || counts.shots != shots)
+    throw std::runtime_error(target + " counted " + std::to_string(counts.shot_ticks.size()) + " shot windows" +
+                             (counts.has_summary ? " and its summary " + std::to_string(counts.shots) + " shots" : " and no summary") +
+                             " for a solve of " + std::to_string(shots) + " shots: the instruction count is broken");
+  ShotInstructions out = to_instructions(counts);
+  for (std::size_t k = 0; k < out.per_shot.size(); ++k)
+    if (out.per_shot[k] < 0)
+      throw std::runtime_error(target + ": shot " + std::to_string(k + 1) + " counted " + std::to_string(out.per_shot[k]) +
+                               " instructions, fewer than its empty window: the instruction count is broken");
+  if (std::abs(out.ticks_per_instruction / expected_ticks_per_instruction - 1) > 1e-4) {
+    std::ostringstream what;
+    what << target << ": SysTick counted " << out.ticks_per_instruction << " ticks per instruction, not the core clock's "
+         << expected_ticks_per_instruction << ": the instruction count is broken";
     throw std::runtime_error(what.str());
   }
   return out;
