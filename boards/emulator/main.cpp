@@ -171,6 +171,7 @@ int serve_usbredir(const Options& options, int port) {
   emulator::usbredir_attach(connection);
   fw::usb::usbd_init(usb);
 
+  // usb_bulk until the host speaks on the HID interface: usb_link switches the session's link.
   const fw::SessionIdentity identity{emulator::kTargetName, fw::kFirmwareMajor, fw::kFirmwareMinor,
                                      fw::kFirmwarePatch, RADBAKE_BUILD_ID, protocol::LinkKind::usb_bulk,
                                      boot_session(options.session)};

@@ -30,6 +30,7 @@ bool usb_link_receive(UsbLink& link, fw::Session& session) {
       const size_t n = hid ? fw::usb::hid_read(bytes, sizeof bytes) : fw::usb::vendor_read(bytes, sizeof bytes);
       if (n == 0) break;
       link.hid = hid;
+      fw::session_switch_link(session, hid ? protocol::LinkKind::usb_hid : protocol::LinkKind::usb_bulk);
       fw::session_receive(session, bytes, n);
       any = true;
     }

@@ -1,6 +1,7 @@
 // The session's byte stream over the firmware's USB stack: the vendor interface (bulk) and the
 // HID interface (reports) carry the same frames, so the board reads both, and answers on the one
-// the host last spoke on (a host uses one at a time: radbake's --target usb or hid).
+// the host last spoke on (a host uses one at a time: radbake's --target usb or hid), which is
+// also the link kind its HELLO reports (session_switch_link).
 #pragma once
 
 #include <stddef.h>

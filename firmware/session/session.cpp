@@ -356,6 +356,13 @@ void session_receive(Session& s, const uint8_t* bytes, size_t length) {
   }
 }
 
+void session_switch_link(Session& s, protocol::LinkKind link) {
+  if (link == s.identity.link) return;
+  s.identity.link = link;
+  s.answered = false;
+  s.decoder = protocol::FrameDecoder(s.memory.receive, protocol::frame_wire_bytes(s.memory.max_payload));
+}
+
 bool session_poll(Session& s, uint32_t shot_budget) {
   if (s.state != TargetState::solving) return false;
   const bool streaming = s.mode == SolveMode::streaming;

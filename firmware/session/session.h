@@ -84,6 +84,12 @@ void session_init(Session& session, const SessionIdentity& identity, const Sessi
 // Feeds bytes from the link; answers every complete frame (or refused one) before returning.
 void session_receive(Session& session, const uint8_t* bytes, size_t length);
 
+// The host now speaks on another of the board's links (a USB board's bulk and HID interfaces
+// serve one session): HELLO reports `link` from now on. A change also forgets the answer kept for
+// a retransmission and any partial frame, since what comes on the new link is another host's,
+// whose sequence numbers start over. The same link again changes nothing.
+void session_switch_link(Session& session, protocol::LinkKind link);
+
 // Runs up to `shot_budget` shots of a resident solve; true while a solve is still running.
 bool session_poll(Session& session, uint32_t shot_budget);
 

@@ -74,10 +74,13 @@ nlohmann::json write_display(const std::filesystem::path& dir, const scene::Scen
   render_options.height = options.view_height;
   const image::LinearImage view = render::render_view(mesh, triangles, vertex, camera.camera, render_options);
   image::write_png_srgb(dir / "view.png", view, tone);
+  // The same view in linear float, before exposure and clipping: what a compositor or a comparison
+  // of two bakes needs (radbake bench's image difference reads it).
+  image::write_exr(dir / "view.exr", view);
 
   exporter::write_scene_glb(dir / "scene.glb", scene, mesh, {vertex, atlas.uv, lightmap_png, tone});
 
-  return {{"files", {"view.png", "lightmap.png", "lightmap.exr", "scene.glb"}},
+  return {{"files", {"view.png", "lightmap.png", "lightmap.exr", "scene.glb", "view.exr"}},
           {"tone_map", {{"exposure", tone.exposure}, {"curve", "clamp"}, {"text", image::to_string(tone)}}},
           {"camera", {{"source", camera.description}, {"value", render::to_string(camera.camera)}}},
           {"view", {{"width", view.width}, {"height", view.height}}},

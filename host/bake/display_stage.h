@@ -1,6 +1,6 @@
 // The display stage: everything a bake shows from per-patch radiosity — vertex radiosity, the
-// lightmap atlas (PNG and EXR), view.png and scene.glb. It never looks at form factors or the target,
-// which is why a view change re-runs only this.
+// lightmap atlas (PNG and EXR), the view (view.png tone-mapped, view.exr linear) and scene.glb. It
+// never looks at form factors or the target, which is why a view change re-runs only this.
 #pragma once
 
 #include <filesystem>

@@ -1,6 +1,6 @@
 // The bake's presets: each names one trade between time and accuracy. Flags override any part.
-// The numbers are a starting point measured on the shipped Cornell box; `radbake bench` (issue 7)
-// is where they are chosen from the measured error/time front.
+// Chosen from the error/time front `radbake bench` measures on the shipped Cornell box
+// (docs/bench/cornell-box.md; quality.cpp says what each figure bought).
 #pragma once
 
 #include <cstdint>

@@ -1,5 +1,5 @@
 # radbake bench as a library: the sweep, the reference and double-precision solve, the error
-# metrics, the Pareto front, and the CSV, markdown and plot writers (the CLI command only joins them).
+# metrics (fields and views), the Pareto front, and the CSV, markdown and plot writers (the CLI command only joins them).
 find_package(nlohmann_json 3 REQUIRED)
 add_library(radbake_benchsweep STATIC
   sweep.cpp
@@ -11,7 +11,12 @@ add_library(radbake_benchsweep STATIC
   bake_point.cpp
   double_solve.cpp
   pareto_plot.cpp
+  view_difference.cpp
+  reference_view.cpp
+  target_instructions.cpp
+  view_comparison.cpp
 )
 target_include_directories(radbake_benchsweep PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
-target_link_libraries(radbake_benchsweep PUBLIC radbake_bake radbake_host radbake_formfactor radbake_scene nlohmann_json::nlohmann_json)
+target_link_libraries(radbake_benchsweep PUBLIC radbake_bake radbake_host radbake_formfactor radbake_scene nlohmann_json::nlohmann_json
+                      radbake_render radbake_display radbake_image)
 radbake_warnings(radbake_benchsweep)

@@ -2,9 +2,12 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
 
 #include "bench/field_error.h"
+#include "bench/target_instructions.h"
+#include "bench/view_difference.h"
 
 namespace radbake::bench {
 
@@ -26,7 +29,15 @@ struct BenchRow {
   long peak_rss_kib = 0;         // peak resident memory of the process that did the point
   std::string rss_scope;         // "point": a child process of its own; "bench": the bench process so far
   FieldError error;
-  bool on_front = false;         // on the Pareto front of solution seconds against patch RMS error
+  std::optional<ViewDifference> view;  // against the reference's view; absent when the point has none
+  std::optional<TargetInstructions> instructions;  // when the target counted them
+  bool on_front = false;         // on the Pareto front of solution seconds against trade_error()
+
+  // The error the front and the plot are drawn on: the view's RMS, what a user sees, which (unlike
+  // the per-patch RMS, whose nearest-centroid resampling swings with how a point's patch edges fall
+  // against the reference's: 0.35 at extent/16, 0.086 at /20 for a view error of 0.023 and 0.011)
+  // follows the solution's quality smoothly. Every sweep row has a view.
+  double trade_error() const { return view.value().rms; }
 };
 
 }  // namespace radbake::bench

@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <stdexcept>
+#include <utility>
 
 #include "bake/solve_problem.h"
 #include "formfactor/from_mesh.h"
@@ -21,13 +22,13 @@ double scene_extent(const std::filesystem::path& scene) { return scene::load_sce
 DoubleSolve solve_in_double(const std::filesystem::path& scene_path, const DoubleSolveSpec& spec) {
   DoubleSolve out;
   auto start = Clock::now();
-  const scene::LoadResult loaded = scene::load_scene(scene_path);
+  scene::LoadResult loaded = scene::load_scene(scene_path);
   const scene::Scene& scene = loaded.scene;
   out.extent = scene.extent();
   out.seconds.load = seconds_since(start);
 
   start = Clock::now();
-  const scene::PatchMesh mesh = scene::mesh_scene(scene, {spec.patch_size});
+  scene::PatchMesh mesh = scene::mesh_scene(scene, {spec.patch_size});
   const FormFactorScene ff_scene = form_factor_scene(mesh);
   out.seconds.mesh = seconds_since(start);
 
@@ -48,7 +49,10 @@ DoubleSolve solve_in_double(const std::filesystem::path& scene_path, const Doubl
                              " in " + std::to_string(r.row_ops) + " row operations");
   out.row_ops = r.row_ops;
   out.converged = r.converged;
-  out.field = patch_field(mesh, bake::patch_radiosity(scene, mesh, solved, problem.channel_count, r.radiosity));
+  out.radiosity = bake::patch_radiosity(scene, mesh, solved, problem.channel_count, r.radiosity);
+  out.field = patch_field(mesh, out.radiosity);
+  out.mesh = std::move(mesh);
+  out.scene = std::move(loaded.scene);
   return out;
 }
 

@@ -7,10 +7,15 @@
 #include <cstdint>
 #include <filesystem>
 #include <string>
+#include <vector>
+
+#include <glm/vec3.hpp>
 
 #include "bench/bench_row.h"
 #include "bench/patch_field.h"
 #include "formfactor/method.h"
+#include "scene/mesher.h"
+#include "scene/scene.h"
 
 namespace radbake::bench {
 
@@ -23,6 +28,10 @@ struct DoubleSolveSpec {
 
 struct DoubleSolve {
   PatchField field;
+  // What the field came from, kept so its view can be rendered (reference_view.h).
+  scene::Scene scene;
+  scene::PatchMesh mesh;
+  std::vector<glm::dvec3> radiosity;  // per patch of mesh
   StageSeconds seconds;  // load, mesh, form_factors, solve
   std::int64_t row_ops = 0;
   bool converged = false;

@@ -45,10 +45,10 @@ void write_pareto_plot(const std::filesystem::path& dir, std::span<const BenchRo
     if (r.on_front) front.push_back(&r);
   std::sort(front.begin(), front.end(), [](const BenchRow* a, const BenchRow* b) { return a->seconds.solution() < b->seconds.solution(); });
   const auto line = [](std::ostream& s, const BenchRow& r) {
-    s << r.seconds.solution() << ' ' << std::max(r.error.patch_rms, kPlotFloor) << ' ' << quoted(r.name) << '\n';
+    s << r.seconds.solution() << ' ' << std::max(r.trade_error(), kPlotFloor) << ' ' << quoted(r.name) << '\n';
   };
   write_file_atomically(dir / "bench-plot.dat", [&](std::ostream& s) {
-    s << "# solution_seconds patch_rms name\n";
+    s << "# solution_seconds view_rms name\n";
     for (const BenchRow& r : rows) line(s, r);
     s << "\n\n";
     for (const BenchRow* r : front) line(s, *r);
@@ -63,7 +63,7 @@ void write_pareto_plot(const std::filesystem::path& dir, std::span<const BenchRo
       << "set output " << quoted(png_temp.string()) << "\n"
       << "set title " << quoted(title) << "\n"
       << "set xlabel 'time from scene to radiosity (no display stage), s (log)'\n"
-         "set ylabel 'per-patch RMS relative error vs reference (log)'\n"
+         "set ylabel 'view RMS error vs reference (linear luminance, relative to its mean; log)'\n"
          "set logscale xy\n"
          "set grid\n"
          "set key top right\n"

@@ -1,4 +1,4 @@
-// bench.png: patch RMS error against solution time (bench_row.h), every point, the Pareto front as a line, the presets
+// bench.png: the view's RMS error (BenchRow::trade_error) against solution time (bench_row.h), every point, the Pareto front as a line, the presets
 // labelled. Drawn by gnuplot (Debian gnuplot-nox) from a script and data file written beside it
 // (bench.gp, bench-plot.dat), so the plot can be re-drawn or restyled by hand.
 #pragma once

@@ -1,6 +1,7 @@
 #include "bench/sweep.h"
 
 #include <algorithm>
+#include <utility>
 
 namespace radbake::bench {
 
@@ -14,8 +15,25 @@ FormFactorMethod most_accurate_method(int samples) {
   return m;
 }
 
+SweepPoint point(std::string name, std::string knob, std::string value, std::vector<std::string> bake_args) {
+  SweepPoint p;
+  p.name = std::move(name);
+  p.knob = std::move(knob);
+  p.value = std::move(value);
+  p.bake_args = std::move(bake_args);
+  return p;
+}
+
 SweepPoint preset_point(const std::string& preset) {
-  return {preset, "preset", preset, preset, {"--quality", preset}, false};
+  SweepPoint p = point(preset, "preset", preset, {"--quality", preset});
+  p.preset = preset;
+  return p;
+}
+
+SweepPoint double_solver_point() {
+  SweepPoint p = point("solver-double", "solver", "double (host)", {"--quality", "normal"});
+  p.double_solver = true;
+  return p;
 }
 
 SweepPoint knob_point(const std::string& knob, const std::string& flag, const std::string& value,
@@ -24,7 +42,7 @@ SweepPoint knob_point(const std::string& knob, const std::string& flag, const st
   std::replace(name.begin(), name.end(), ' ', '-');
   std::vector<std::string> args{"--quality", "normal", flag, value};
   args.insert(args.end(), extra.begin(), extra.end());
-  return {name, knob, value, "", args, false};
+  return point(name, knob, value, args);
 }
 
 }  // namespace
@@ -38,31 +56,46 @@ Sweep make_sweep(bool quick) {
     s.points = {preset_point("normal"),
                 knob_point("bits", "--ff-bits", "8"),
                 knob_point("mode", "--mode", "streaming"),
-                {"solver-double", "solver", "double (host)", "", {"--quality", "normal"}, true}};
+                double_solver_point()};
     for (SweepPoint& p : s.points) p.patches_per_extent = 4;
     return s;
   }
-  // Finer than any point (extent/24 against high's /20 and normal's /16) with the accurate kernel;
-  // finer still (/32) took more than the few minutes the whole sweep may take on two cores.
+  // Finer than any point (extent/24 against high's /20 and normal's /16) with the accurate kernel at
+  // as many samples as any point uses; finer still (/32) took more than the few minutes the whole
+  // sweep may take on two cores (its form factors alone are 80-150 s of the default sweep).
   s.reference.patches_per_extent = 24;
   s.reference.form_factors = most_accurate_method(16);
   s.points = {preset_point("draft"), preset_point("normal"), preset_point("high")};
-  // 64 samples is 4,096 rays a pair: minutes at normal's 1,936 patches, past the sweep's budget.
-  for (const char* samples : {"4", "16"})
-    s.points.push_back(knob_point("raycast samples", "--ff-samples", samples, {"--ff-method", "raycast"}));
+  // Ray casting at 4 samples only: 16 cost four times as much for the same view (0.0233 against
+  // 0.0244) in the first full sweep, and 64 (4,096 rays a pair) take minutes.
+  s.points.push_back(knob_point("raycast samples", "--ff-samples", "4", {"--ff-method", "raycast"}));
   for (const char* res : {"32", "128"})
     s.points.push_back(knob_point("hemicube resolution", "--ff-resolution", res, {"--ff-method", "hemicube"}));
-  s.points.push_back(knob_point("high samples", "--ff-samples", "4", {"--ff-method", "high"}));
+  // The high method's samples above normal's 4 (what the presets chose 4 over).
+  s.points.push_back(knob_point("high samples", "--ff-samples", "16", {"--ff-method", "high"}));
   for (const double per_extent : {8.0, 20.0}) {
     const std::string n = std::to_string(static_cast<int>(per_extent));
-    SweepPoint p{"patch-size-" + n, "patch size", "extent/" + n, "", {"--quality", "normal"}};
+    SweepPoint p = point("patch-size-" + n, "patch size", "extent/" + n, {"--quality", "normal"});
     p.patches_per_extent = per_extent;
     s.points.push_back(p);
   }
   for (const char* bits : {"8", "12"}) s.points.push_back(knob_point("bits", "--ff-bits", bits));
   for (const char* tol : {"1e-2", "1e-3", "1e-5"}) s.points.push_back(knob_point("tolerance", "--tolerance", tol));
-  for (const char* mode : {"resident", "streaming"}) s.points.push_back(knob_point("mode", "--mode", mode));
-  s.points.push_back({"solver-double", "solver", "double (host)", "", {"--quality", "normal"}, true});
+  // Resident against streaming on a mesh that fits the emulator resident (240 KiB arena: extent/5,
+  // about 240 patches; normal's 1,936 would need 7.4 MB), so the pair differs in the mode alone.
+  for (const char* mode : {"resident", "streaming"}) {
+    SweepPoint p = knob_point("mode", "--mode", mode);
+    p.value += ", extent/5";
+    p.patches_per_extent = 5;
+    s.points.push_back(p);
+  }
+  s.points.push_back(double_solver_point());
+  // The solve on a Cortex-M3 under QEMU, its instructions counted: extent/4 (153 patches on the
+  // Cornell box) is resident in the M3's 56 KiB arena and takes about 8 s at QEMU's UART speed.
+  SweepPoint m3 = point("target-qemu-m3", "target", "qemu:m3, extent/4", {"--quality", "normal", "--target", "qemu:m3", "--count-instructions"});
+  m3.patches_per_extent = 4;
+  m3.qemu_board = "m3";
+  s.points.push_back(m3);
   return s;
 }
 

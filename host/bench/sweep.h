@@ -23,6 +23,10 @@ struct SweepPoint {
   // Patch size as a share of the scene's extent (the bench turns it into --patch-size, since the
   // extent is the scene's); 0: the preset's.
   double patches_per_extent = 0;
+  // A QEMU board ("m3") the point bakes on (--target qemu:BOARD): the bench skips the point, saying
+  // why, when the board's image is not built or the bake on it fails, since the sweep's other
+  // points do not need it.
+  std::string qemu_board;
 };
 
 struct ReferenceSpec {

@@ -73,13 +73,17 @@ Answer TargetLink::request(MessageType type, const std::vector<std::uint8_t>& pa
     try {
       transport_.write(wire);
     } catch (const TransportError& e) {
-      throw LinkError(transport_.describe() + ": " + e.what() + " (sending " + message_type_name(type) + ")");
+      throw LinkError(failure(e) + " (sending " + message_type_name(type) + ")");
     }
     stats_.bytes_sent += wire.size();
     stats_.bytes_by_request[type] += wire.size();
     ++stats_.frames_sent;
     Answer answer;
-    if (!await(sequence, answer, std::chrono::steady_clock::now() + options_.timeout)) continue;
+    try {
+      if (!await(sequence, answer, std::chrono::steady_clock::now() + options_.timeout)) continue;
+    } catch (const TransportError& e) {
+      throw LinkError(failure(e) + " (awaiting the answer to " + message_type_name(type) + ")");
+    }
     if (answer.type != MessageType::error) return answer;
     protocol::ErrorReply e{};
     if (!protocol::decode(answer.payload.data(), answer.payload.size(), &e))
@@ -94,6 +98,14 @@ Answer TargetLink::request(MessageType type, const std::vector<std::uint8_t>& pa
   throw LinkError(transport_.describe() + " did not answer " + message_type_name(type) + " after " +
                   std::to_string(options_.attempts) + " attempts, " + std::to_string(options_.timeout.count()) +
                   " ms each: is the target running and on this link?");
+}
+
+// A transport's error as the link reports it: named by the transport once (most transports'
+// messages already begin with their name).
+std::string TargetLink::failure(const TransportError& e) const {
+  const std::string name = transport_.describe();
+  const std::string what = e.what();
+  return what.starts_with(name) ? what : name + ": " + what;
 }
 
 // Waits for the answer to `sequence`. False on a timeout or a refusal (the caller resends).
@@ -135,9 +147,9 @@ bool TargetLink::await(std::uint16_t sequence, Answer& answer, std::chrono::stea
     try {
       n = transport_.read(pending_, std::chrono::duration_cast<std::chrono::milliseconds>(deadline - now) +
                                         std::chrono::milliseconds(1));
-    } catch (const TransportError& e) {
+    } catch (const TransportError&) {
       pending_.clear();
-      throw LinkError(transport_.describe() + ": " + e.what());
+      throw;
     }
     pending_.resize(n);
     stats_.bytes_received += n;

@@ -77,7 +77,9 @@ class TargetLink {
   Transport& transport() { return transport_; }
 
  private:
+  // Throws TransportError from the transport, unwrapped: request() says which request it was.
   bool await(std::uint16_t sequence, Answer& answer, std::chrono::steady_clock::time_point deadline);
+  std::string failure(const TransportError& e) const;
   Transport& transport_;
   LinkOptions options_;
   protocol::HelloReply hello_{};

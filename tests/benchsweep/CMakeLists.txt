@@ -4,8 +4,12 @@ add_executable(radbake_benchsweep_tests
   field_error_test.cpp
   bench_table_test.cpp
   patch_field_test.cpp
+  view_difference_test.cpp
+  reference_view_test.cpp
+  target_instructions_test.cpp
 )
-target_link_libraries(radbake_benchsweep_tests PRIVATE radbake_benchsweep GTest::gtest_main)
+target_link_libraries(radbake_benchsweep_tests PRIVATE radbake_benchsweep radbake_render GTest::gtest_main)
+target_compile_definitions(radbake_benchsweep_tests PRIVATE RADBAKE_PROJECT_SCENES="${PROJECT_SOURCE_DIR}/scenes")
 radbake_warnings(radbake_benchsweep_tests)
 gtest_discover_tests(radbake_benchsweep_tests DISCOVERY_TIMEOUT 60)
 

@@ -83,5 +83,37 @@ TEST(TargetLink, SilenceEndsAfterTheStatedAttemptsWithAClearError) {
   EXPECT_EQ(link.stats().timeouts, 4u);
 }
 
+// A board that vanishes after a number of writes, or on the next read; its messages begin with
+// its name, as the USB and HID transports' do.
+class VanishingTarget : public Transport {
+ public:
+  bool vanish_on_write = true;
+  std::string describe() const override { return "usb:1209:0002:X"; }
+  void write(std::span<const std::uint8_t>) override {
+    if (vanish_on_write) throw TransportError(TransportError::Kind::gone, "usb:1209:0002:X: bulk OUT: LIBUSB_ERROR_NO_DEVICE");
+  }
+  std::size_t read(std::span<std::uint8_t>, std::chrono::milliseconds) override {
+    throw TransportError(TransportError::Kind::gone, "usb:1209:0002:X: bulk IN: LIBUSB_ERROR_NO_DEVICE");
+  }
+};
+
+std::string link_error_of(VanishingTarget& target) {
+  TargetLink link(target);
+  try {
+    link.handshake();
+  } catch (const LinkError& e) {
+    return e.what();
+  }
+  ADD_FAILURE() << "a vanished board answered";
+  return {};
+}
+
+TEST(TargetLink, AVanishedBoardIsNamedOnceWithTheRequestItWasGivenOrAnswering) {
+  VanishingTarget target;
+  EXPECT_EQ(link_error_of(target), "usb:1209:0002:X: bulk OUT: LIBUSB_ERROR_NO_DEVICE (sending HELLO)");
+  target.vanish_on_write = false;
+  EXPECT_EQ(link_error_of(target), "usb:1209:0002:X: bulk IN: LIBUSB_ERROR_NO_DEVICE (awaiting the answer to HELLO)");
+}
+
 }  // namespace
 }  // namespace radbake

@@ -3,11 +3,10 @@
 // comes back out; transfer ends, flow control and malformed reports on the way.
 #include <gtest/gtest.h>
 
-#include "radbake/protocol/frame.h"
-#include "radbake/protocol/messages.h"
-#include "session/session.h"
 #include "transport/hid_reports.h"
+#include "usb/hello_frames.h"
 #include "usb/hid_class.h"
+#include "usb/session_over_usb.h"
 #include "usb/test_device.h"
 #include "usb/usb_config.h"
 #include "usb/vendor_class.h"
@@ -16,68 +15,14 @@ namespace radbake::fw::usb::test {
 namespace {
 
 using Bytes = std::vector<std::uint8_t>;
-using protocol::MessageType;
-
-constexpr std::uint16_t kPayload = 512;
-constexpr std::uint32_t kSessionId = 0x5EED1234;
-
-// A board's main loop in miniature: bytes from one of the stack's queues into the session, its
-// answers into the same interface's send queue.
-struct SessionOverUsb {
-  alignas(8) std::uint8_t arena[4096];
-  std::uint8_t receive[protocol::frame_wire_bytes(kPayload)];
-  std::uint8_t scratch[kPayload + protocol::kFrameOverhead];
-  std::uint8_t answer[protocol::frame_wire_bytes(kPayload)];
-  Session session;
-  bool hid;
-
-  explicit SessionOverUsb(bool over_hid) : hid(over_hid) {
-    const SessionIdentity id{"usbtest", 0, 1, 0, 0xB11D, hid ? protocol::LinkKind::usb_hid : protocol::LinkKind::usb_bulk,
-                             kSessionId};
-    session_init(session, id, {arena, sizeof arena, receive, scratch, answer, kPayload}, {this, &SessionOverUsb::send});
-  }
-  static void send(void* self, const std::uint8_t* bytes, std::size_t n) {
-    if (static_cast<SessionOverUsb*>(self)->hid)
-      hid_write(bytes, n);
-    else
-      vendor_write(bytes, n);
-  }
-  void pump() {
-    std::uint8_t bytes[256];
-    for (int rounds = 0; rounds < 1000; ++rounds) {
-      const std::size_t n = hid ? hid_read(bytes, sizeof bytes) : vendor_read(bytes, sizeof bytes);
-      if (n == 0) return;
-      session_receive(session, bytes, n);
-    }
-  }
-};
-
-Bytes hello_frame(std::uint16_t sequence) {
-  std::uint8_t payload[2];
-  protocol::encode_hello(protocol::kProtocolVersion, payload, sizeof payload);
-  std::uint8_t scratch[2 + protocol::kFrameOverhead];
-  Bytes wire(protocol::frame_wire_bytes(2));
-  const protocol::FrameHeader h{static_cast<std::uint8_t>(MessageType::hello), 0, sequence, 0, 2};
-  wire.resize(protocol::encode_frame(h, payload, scratch, sizeof scratch, wire.data(), wire.size()));
-  return wire;
-}
+using usb_test::hello_frame;
 
 // The one frame in `bytes`, checked to be a HELLO_REPLY to `sequence`.
 protocol::HelloReply hello_reply_in(const Bytes& bytes, std::uint16_t sequence) {
-  std::uint8_t buffer[protocol::frame_wire_bytes(kPayload)];
-  protocol::FrameDecoder decoder(buffer, sizeof buffer);
-  protocol::HelloReply reply{};
-  int frames = 0;
-  for (std::uint8_t b : bytes) {
-    if (decoder.feed(b) != protocol::DecodeStatus::frame) continue;
-    ++frames;
-    const protocol::Frame& f = decoder.frame();
-    EXPECT_EQ(f.header.type, static_cast<std::uint8_t>(MessageType::hello_reply));
-    EXPECT_EQ(f.header.sequence, sequence);
-    EXPECT_TRUE(protocol::decode(f.payload, f.header.length, &reply));
-  }
-  EXPECT_EQ(frames, 1);
-  return reply;
+  const usb_test::DecodedReplies decoded = usb_test::decode_hello_replies(bytes);
+  EXPECT_EQ(decoded.damaged + decoded.other_frames, 0);
+  EXPECT_EQ(decoded.sequences, std::vector<std::uint16_t>{sequence});
+  return decoded.replies.empty() ? protocol::HelloReply{} : decoded.replies.front();
 }
 
 using Link = UsbDevice;
@@ -94,7 +39,7 @@ TEST_F(Link, BulkHelloComesBackAsHelloReply) {
   EXPECT_EQ(reply.link, protocol::LinkKind::usb_bulk);
   EXPECT_EQ(reply.session, kSessionId);
   EXPECT_EQ(reply.protocol_version, protocol::kProtocolVersion);
-  EXPECT_EQ(reply.max_payload, kPayload);
+  EXPECT_EQ(reply.max_payload, kSessionPayload);
   EXPECT_LT(sizes.back(), 64u) << "the transfer ends with a short packet";
   EXPECT_EQ(bus.in(config::kBulkIn).handshake, fake::Handshake::nak) << "nothing more to send";
 }

@@ -9,10 +9,19 @@ target_link_libraries(radbake_usbredir_tests PRIVATE radbake_emulator_usb radbak
 radbake_warnings(radbake_usbredir_tests)
 gtest_discover_tests(radbake_usbredir_tests DISCOVERY_TIMEOUT 60)
 
+# The guest harness's tool that halts endpoints the way any host may, so the bake after it must
+# clear the halts (not part of the product; copied into the guest's initramfs).
+pkg_check_modules(libusb REQUIRED IMPORTED_TARGET libusb-1.0)
+add_executable(radbake-endpoint-halt endpoint_halt_tool.cpp)
+target_include_directories(radbake-endpoint-halt PRIVATE ${PROJECT_SOURCE_DIR}/host)
+target_link_libraries(radbake-endpoint-halt PRIVATE radbake_transport PkgConfig::libusb)
+radbake_warnings(radbake-endpoint-halt)
+
 # End to end: a Linux guest under qemu-system-x86_64 enumerates the emulator's USB device over
 # usb-redir; `radbake devices` inside it handshakes over usb and hid, and bakes through each match
-# the direct link bit for bit (scripts/usb-guest-test; about 20-45 s under TCG on two busy
-# cores). Only where QEMU, a kernel and busybox are installed, and not in sanitizer builds, whose
+# the direct link bit for bit; a bake with both bulk endpoints halted clears them and matches; a
+# bake over usb and one over hid, unplugged mid-bake, fail naming the device; re-plugged, a bake
+# matches again (scripts/usb-guest-test; about 55-65 s under TCG on two busy cores). Only where QEMU, a kernel and busybox are installed, and not in sanitizer builds, whose
 # tools would run under ASan inside the emulated CPU (the release run covers the path).
 find_program(RADBAKE_QEMU_X86 qemu-system-x86_64)
 file(GLOB _guest_kernels /boot/vmlinuz-*)

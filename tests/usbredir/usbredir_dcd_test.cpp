@@ -15,6 +15,7 @@
 #include "session/session.h"
 #include "transport/hid_reports.h"
 #include "usb/descriptors.h"
+#include "usb/hello_frames.h"
 #include "usb/usb_config.h"
 #include "usb/usb_spec.h"
 #include "usb/usbd.h"
@@ -35,31 +36,8 @@ const usb::UsbIdentity kIdentity{"radbake emulator", usb::bcd_release(0, 1, 0), 
 
 constexpr std::uint8_t kInDevice = 0x80, kOutDevice = 0x00, kOutEndpoint = 0x02;
 
-Bytes hello_frame(std::uint16_t sequence) {
-  std::uint8_t payload[2];
-  protocol::encode_hello(protocol::kProtocolVersion, payload, sizeof payload);
-  std::uint8_t scratch[2 + protocol::kFrameOverhead];
-  Bytes wire(protocol::frame_wire_bytes(2));
-  const protocol::FrameHeader h{static_cast<std::uint8_t>(protocol::MessageType::hello), 0, sequence, 0, 2};
-  wire.resize(protocol::encode_frame(h, payload, scratch, sizeof scratch, wire.data(), wire.size()));
-  return wire;
-}
-
-// The HELLO_REPLYs to `sequence` in `bytes`.
-std::vector<protocol::HelloReply> hello_replies(const Bytes& bytes, std::uint16_t sequence) {
-  std::uint8_t buffer[protocol::frame_wire_bytes(kPayload)];
-  protocol::FrameDecoder decoder(buffer, sizeof buffer);
-  std::vector<protocol::HelloReply> replies;
-  for (std::uint8_t b : bytes) {
-    if (decoder.feed(b) != protocol::DecodeStatus::frame) continue;
-    const protocol::Frame& f = decoder.frame();
-    protocol::HelloReply reply{};
-    if (f.header.type == static_cast<std::uint8_t>(protocol::MessageType::hello_reply) &&
-        f.header.sequence == sequence && protocol::decode(f.payload, f.header.length, &reply))
-      replies.push_back(reply);
-  }
-  return replies;
-}
+using usb_test::hello_frame;
+using usb_test::hello_replies;
 
 // The board: the stack on the usb-redir controller driver, the session behind it (as
 // boards/emulator/main.cpp runs them), and the guest on the socketpair's other end.
@@ -277,6 +255,39 @@ TEST_F(UsbredirDevice, AHelloInHidReportsGetsItsReplyInInterruptInReports) {
   const auto replies = hello_replies(joined.bytes, 9);
   ASSERT_EQ(replies.size(), 1u);
   EXPECT_EQ(replies[0].session, kSessionId);
+  EXPECT_EQ(replies[0].link, protocol::LinkKind::usb_hid);
+}
+
+// One session serves both interfaces; its HELLO names the one the request came on. The same
+// sequence number on the other interface is another host's request, not a retransmission: a
+// reply from the cache would name the wrong link (`radbake devices` asks usb, then hid, each
+// with sequence 1).
+TEST_F(UsbredirDevice, HelloReportsTheInterfaceTheRequestCameOn) {
+  enumerate();
+  guest->start_interrupt_receiving(usb::config::kHidIn);
+  const auto over_bulk = [&](std::uint16_t sequence) {
+    guest->bulk_out(usb::config::kBulkOut, hello_frame(sequence));
+    const std::uint64_t in = guest->bulk_in(usb::config::kBulkIn, 4096);
+    settle();
+    return hello_replies(answer_to(in).data, sequence);
+  };
+  const auto over_hid = [&](std::uint16_t sequence) {
+    const std::size_t before = guest->interrupt_in.size();
+    for (const HidReport& report : split_into_reports(hello_frame(sequence)))
+      guest->interrupt_out(usb::config::kHidOut, report);
+    settle(20);
+    JoinedStream joined;
+    for (std::size_t k = before; k < guest->interrupt_in.size(); ++k) append_report(joined, guest->interrupt_in[k].data);
+    return hello_replies(joined.bytes, sequence);
+  };
+  for (const auto& [hid, expected] : {std::pair{false, protocol::LinkKind::usb_bulk},
+                                      std::pair{true, protocol::LinkKind::usb_hid},
+                                      std::pair{false, protocol::LinkKind::usb_bulk}}) {
+    const auto replies = hid ? over_hid(1) : over_bulk(1);
+    ASSERT_EQ(replies.size(), 1u) << (hid ? "over hid" : "over bulk");
+    EXPECT_EQ(replies[0].link, expected) << (hid ? "over hid" : "over bulk");
+    EXPECT_EQ(replies[0].session, kSessionId) << "one session throughout";
+  }
 }
 
 TEST_F(UsbredirDevice, AResetDeconfiguresAndCancelsWhatWasPending) {
