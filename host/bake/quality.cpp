@@ -24,7 +24,7 @@ const char* to_string(Quality quality) {
 // the reference and time from scene to radiosity on two cores. All three use the high method: ray
 // casting alone overestimates pairs that share an edge, and the hemicube at 128 pixels is twice as
 // wrong (view 0.041) for a third of the time. Its samples (rays only where a blocker can intervene)
-// are 4 everywhere: 16 cost 1.6 to 3.9 times the form-factor time (four sweeps) for 1 % of view
+// are 4 everywhere: 16 cost 1.6 to 3.9 times the form-factor time (five sweeps) for 1 % of view
 // error (0.0230 against 0.0232 at extent/16). The mesh is what buys accuracy: extent/8, /16 and
 // /20 give 0.092, 0.023 and 0.011.
 BakeSettings preset(Quality quality) {
@@ -40,7 +40,7 @@ BakeSettings preset(Quality quality) {
       s.tolerance = 1e-3;
       break;
     case Quality::normal:
-      // A quarter of draft's error for about six times its time. 1e-3 costs 1 % more error, 1e-2 a
+      // A quarter of draft's error for about ten times its time (4.5 s against 0.43 s). 1e-3 costs 1 % more error, 1e-2 a
       // quarter more (0.0292); 1e-5 and 12 or 16 bits are the same view (0.0232).
       s.patches_per_extent = 16;
       s.form_factors.name = "high";
