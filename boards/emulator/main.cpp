@@ -77,10 +77,7 @@ Options parse(int argc, char** argv) {
 }
 
 // The board's static memory, as a linker script would place it.
-alignas(8) uint8_t g_arena[emulator::kArenaBytesMax];
-uint8_t g_receive[protocol::frame_wire_bytes(emulator::kMaxPayload)];
-uint8_t g_scratch[emulator::kMaxPayload + protocol::kFrameOverhead];
-uint8_t g_answer[protocol::frame_wire_bytes(emulator::kMaxPayload)];
+fw::SessionStorage<emulator::kArenaBytesMax, emulator::kMaxPayload> g_memory;
 fw::Session g_session;
 
 struct Link {
@@ -175,8 +172,7 @@ int serve_usbredir(const Options& options, int port) {
   const fw::SessionIdentity identity{emulator::kTargetName, fw::kFirmwareMajor, fw::kFirmwareMinor,
                                      fw::kFirmwarePatch, RADBAKE_BUILD_ID, protocol::LinkKind::usb_bulk,
                                      boot_session(options.session)};
-  const fw::SessionMemory memory{g_arena, options.profile.arena_bytes, g_receive, g_scratch, g_answer,
-                                 options.profile.max_payload};
+  const fw::SessionMemory memory = g_memory.memory(options.profile.arena_bytes, options.profile.max_payload);
   fw::session_init(g_session, identity, memory, emulator::usb_link_writer(g_usb_link));
   for (;;) {
     const bool busy = g_session.state == protocol::TargetState::solving;
@@ -200,8 +196,7 @@ int main(int argc, char** argv) {
                                      fw::kFirmwarePatch, RADBAKE_BUILD_ID,
                                      options.link == "pty" ? protocol::LinkKind::uart : protocol::LinkKind::byte_stream,
                                      boot_session(options.session)};
-  const fw::SessionMemory memory{g_arena, options.profile.arena_bytes, g_receive, g_scratch, g_answer,
-                                 options.profile.max_payload};
+  const fw::SessionMemory memory = g_memory.memory(options.profile.arena_bytes, options.profile.max_payload);
   fw::session_init(g_session, identity, memory, fw::LinkWriter{&link, write_all});
 
   uint8_t bytes[4096];

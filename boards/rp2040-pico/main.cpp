@@ -23,10 +23,7 @@ namespace {
 using namespace radbake;
 
 // The board's memory, placed by the linker script; nothing is allocated at run time.
-alignas(8) uint8_t g_arena[board::kArenaBytes];
-uint8_t g_receive[protocol::frame_wire_bytes(board::kMaxPayload)];
-uint8_t g_scratch[board::kMaxPayload + protocol::kFrameOverhead];
-uint8_t g_answer[protocol::frame_wire_bytes(board::kMaxPayload)];
+fw::SessionStorage<board::kArenaBytes, board::kMaxPayload> g_memory;
 fw::Session g_session;
 uint8_t g_unique_id[board::kUniqueIdBytes];
 protocol::LinkKind g_link = protocol::LinkKind::usb_bulk;
@@ -48,7 +45,7 @@ void start_session(protocol::LinkKind link) {
   ++g_session_id;
   const fw::SessionIdentity identity{board::kTargetName, fw::kFirmwareMajor, fw::kFirmwareMinor,
                                      fw::kFirmwarePatch, RADBAKE_BUILD_ID, link, g_session_id};
-  const fw::SessionMemory memory{g_arena, sizeof g_arena, g_receive, g_scratch, g_answer, board::kMaxPayload};
+  const fw::SessionMemory memory = g_memory.memory();
   fw::session_init(g_session, identity, memory, fw::LinkWriter{nullptr, radbake_board_link_write});
 }
 

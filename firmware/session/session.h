@@ -41,6 +41,22 @@ struct SessionMemory {
   uint16_t max_payload;
 };
 
+// The static memory a board gives its session: the board chooses the arena and the largest
+// payload, the session's rules above size the three frame buffers. A board declares one of these at
+// namespace scope (zero-initialised, in .bss: nothing runs at start-up).
+template <size_t ArenaBytes, uint16_t MaxPayload>
+struct SessionStorage {
+  alignas(8) uint8_t arena[ArenaBytes];
+  uint8_t receive[protocol::frame_wire_bytes(MaxPayload)];
+  uint8_t scratch[MaxPayload + protocol::kFrameOverhead];
+  uint8_t answer[protocol::frame_wire_bytes(MaxPayload)];
+
+  // All of it, or (the emulator's profiles) a smaller arena and payload inside it.
+  SessionMemory memory(size_t arena_bytes = ArenaBytes, uint16_t max_payload = MaxPayload) {
+    return {arena, arena_bytes, receive, scratch, answer, max_payload};
+  }
+};
+
 inline constexpr uint16_t kNoColumn = protocol::kNoPatch;
 
 struct Session {
