@@ -13,6 +13,7 @@ option(RADBAKE_BUILD_FUZZERS "Build the libFuzzer targets (clang)" OFF)
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(RadbakeWarnings)
+include(RadbakeTestTools)
 
 add_subdirectory(shared)
 add_subdirectory(firmware)

@@ -29,6 +29,7 @@ add_library(radbake_host STATIC
   target/counts_file.cpp
   io/atomic_file.cpp
   io/staged_directory.cpp
+  io/missing_folders.cpp
 )
 add_library(radbake::host ALIAS radbake_host)
 target_include_directories(radbake_host PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -11,6 +11,7 @@ add_executable(radbake_tests
   host/energy_balance_test.cpp
   host/remote_solve_test.cpp
   host/target_link_test.cpp
+  host/missing_folders_test.cpp
   formfactor/cache_test.cpp
   support/fixed_error_bound.cpp
   support/faulty_transport.cpp

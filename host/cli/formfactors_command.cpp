@@ -17,6 +17,7 @@
 #include "formfactor/matrix_stats.h"
 #include "formfactor/method.h"
 #include "io/atomic_file.h"
+#include "io/missing_folders.h"
 #include "progress.h"
 #include "scene/load_scene.h"
 #include "scene/mesher.h"
@@ -40,6 +41,7 @@ struct FormFactorsOptions {
 void write_outputs(const FormFactorsOptions& o, const scene::PatchMesh& mesh, const FormFactorMatrix& f,
                    const CullResult& cull) {
   const std::filesystem::path out = o.out;
+  if (out.has_parent_path()) make_missing_folders(out.parent_path(), out);
   write_file_atomically(out, [&](std::ostream& s) {
     s << "i,j,F\n" << std::setprecision(17);
     for (int i = 0; i < f.patch_count; ++i)

@@ -11,12 +11,14 @@ target_link_libraries(radbake_export PUBLIC radbake_scene radbake_image glm::glm
 radbake_warnings(radbake_export)
 
 # Tests: tests/export/. The Khronos validator runs from tools/gltf-validator (scripts/setup installs
-# it); without node the validation test is skipped and says why.
+# it); without node the validation test is skipped and says why
+# (cmake/RadbakeTestTools.cmake: scripts/test refuses that).
 if(NOT DEFINED RADBAKE_BUILD_TESTS OR RADBAKE_BUILD_TESTS)
   find_package(GTest REQUIRED)
   include(GoogleTest)
   find_program(RADBAKE_NODE node)
   if(NOT RADBAKE_NODE)
+    radbake_test_tool_missing("node (Debian: nodejs npm), for the Khronos glTF validator test")
     set(RADBAKE_NODE "")
   endif()
   set(export_tests ${CMAKE_CURRENT_SOURCE_DIR}/../../tests/export)
@@ -28,7 +30,7 @@ if(NOT DEFINED RADBAKE_BUILD_TESTS OR RADBAKE_BUILD_TESTS)
     ${export_tests}/cornell_bake.cpp
     ${scene_tests}/temp_dir.cpp
   )
-  target_include_directories(radbake_export_tests PRIVATE ${export_tests} ${scene_tests})
+  target_include_directories(radbake_export_tests PRIVATE ${export_tests} ${scene_tests} ${CMAKE_CURRENT_SOURCE_DIR}/../../tests)
   target_link_libraries(radbake_export_tests PRIVATE radbake_export radbake_display radbake_image TinyGLTF::TinyGLTF GTest::gtest_main)
   target_compile_definitions(radbake_export_tests PRIVATE
     RADBAKE_NODE="${RADBAKE_NODE}"

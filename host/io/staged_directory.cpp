@@ -1,5 +1,7 @@
 #include "io/staged_directory.h"
 
+#include "io/missing_folders.h"
+
 #include <fcntl.h>
 #include <stdio.h>
 #include <unistd.h>
@@ -25,18 +27,23 @@ StagedDirectory::StagedDirectory(std::filesystem::path target) : target_(std::mo
     throw std::runtime_error("output " + target_.string() + " exists and is not a folder");
   std::filesystem::path parent = target_.parent_path();
   if (parent.empty()) parent = ".";
-  if (!std::filesystem::is_directory(parent, error))
-    throw std::runtime_error("cannot write " + target_.string() + ": folder " + parent.string() + " does not exist");
+  made_folders_ = make_missing_folders(parent, target_);
   std::string name = ".";  // hidden beside the target, and unique (mkdtemp fills the X's)
   name.append(target_.filename().string()).append(".staging-XXXXXX");
   std::string pattern = (parent / name).string();
-  if (::mkdtemp(pattern.data()) == nullptr) throw failure("cannot write into", parent, errno);
+  if (::mkdtemp(pattern.data()) == nullptr) {
+    const int why = errno;
+    remove_made_folders(made_folders_);
+    throw failure("cannot write into", parent, why);
+  }
   staging_ = pattern;
 }
 
 StagedDirectory::~StagedDirectory() {
   std::error_code ignored;
-  if (!staging_.empty() && !committed_) std::filesystem::remove_all(staging_, ignored);
+  if (committed_) return;
+  if (!staging_.empty()) std::filesystem::remove_all(staging_, ignored);
+  remove_made_folders(made_folders_);  // a failed bake leaves no trace, not even the folders it made
 }
 
 void StagedDirectory::commit() {

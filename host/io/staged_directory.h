@@ -4,16 +4,19 @@
 #pragma once
 
 #include <filesystem>
+#include <vector>
 
 namespace radbake {
 
 class StagedDirectory {
  public:
-  // Creates the staging folder beside `target` (same file system, so the exchange is a rename).
-  // Throws std::runtime_error naming the folder when the parent is missing or not writable, or when
-  // `target` exists and is not a folder.
+  // Creates the staging folder beside `target` (same file system, so the exchange is a rename),
+  // making target's missing parent folders first, as `mkdir -p` would (io/missing_folders.h).
+  // Throws std::runtime_error naming the folder when a parent cannot be made or is not writable,
+  // or when `target` exists and is not a folder.
   explicit StagedDirectory(std::filesystem::path target);
-  // Without commit(): the staging folder is removed and `target` is untouched.
+  // Without commit(): the staging folder is removed, so are the parent folders the constructor
+  // made (while empty), and `target` is untouched.
   ~StagedDirectory();
   StagedDirectory(const StagedDirectory&) = delete;
   StagedDirectory& operator=(const StagedDirectory&) = delete;
@@ -28,6 +31,7 @@ class StagedDirectory {
  private:
   std::filesystem::path target_;
   std::filesystem::path staging_;
+  std::vector<std::filesystem::path> made_folders_;  // outermost first
   bool committed_ = false;
 };
 

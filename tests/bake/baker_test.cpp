@@ -17,6 +17,7 @@
 #include "scene/load_scene.h"
 #include "target/qemu_target.h"
 #include "bake_folder.h"
+#include "support/missing_tool.h"
 #include "test_support.h"
 
 namespace radbake::bake {
@@ -188,6 +189,24 @@ TEST(Bake, AFailedBakeLeavesTheEarlierResultAsItWas) {
     EXPECT_EQ(e.path().filename().string().find(".out.staging-"), std::string::npos) << e.path();
 }
 
+// `--out renders/room1` with no renders/ yet: made, as `mkdir -p` would.
+TEST(Bake, MakesTheMissingFoldersAboveItsOutput) {
+  const auto dir = fresh_temp_dir();
+  const BakeOptions o = small_bake(dir / "renders" / "scenes" / "room1", dir / "cache");
+  Baker().bake(o);
+  EXPECT_TRUE(std::filesystem::is_regular_file(o.out / "report.json"));
+  EXPECT_TRUE(std::filesystem::is_regular_file(o.out / "view.png"));
+}
+
+// A bake that fails after it made its output's parents takes them away again: nothing is left.
+TEST(Bake, AFailedBakeRemovesTheFoldersItMade) {
+  const auto dir = fresh_temp_dir();
+  BakeOptions o = small_bake(dir / "renders" / "scenes" / "room1", dir / "cache");
+  o.target = "tcp:127.0.0.1:1";  // the folders are made before the target is reached, which fails
+  EXPECT_THROW(Baker().bake(o), std::exception);
+  EXPECT_FALSE(std::filesystem::exists(dir / "renders"));
+}
+
 TEST(Bake, BadInputIsRefusedWithItsName) {
   const auto dir = fresh_temp_dir();
   BakeOptions o = small_bake(dir / "out", dir / "cache");
@@ -204,7 +223,8 @@ TEST(Bake, BadInputIsRefusedWithItsName) {
     Baker().bake(o);
     ADD_FAILURE() << "an output under a file was accepted";
   } catch (const std::runtime_error& e) {
-    EXPECT_NE(std::string(e.what()).find("file"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("cannot make folder " + (dir / "file").string()), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("a file is in its place"), std::string::npos) << e.what();
   }
   o = small_bake(dir / "out", dir / "cache");
   o.target = "bluetooth:7";
@@ -235,7 +255,8 @@ TEST(Bake, PatchesUnderTheBlocksAreCulledAndDark) {
 // the bit (scripts/test builds the images first; elsewhere the test says why it cannot run).
 TEST(Bake, OnTheQemuCortexM3ImageMatchesTheEmulatorBitForBit) {
   if (!std::filesystem::exists(qemu_image_path(*find_qemu_board("m3"))))
-    GTEST_SKIP() << "no Cortex-M3 image at " << qemu_image_path(*find_qemu_board("m3")) << " (cmake --preset qemu-m3 && cmake --build build/qemu-m3)";
+    RADBAKE_SKIP_FOR_MISSING_TOOL("no Cortex-M3 image at " + qemu_image_path(*find_qemu_board("m3")) +
+                                  " (cmake --preset qemu-m3 && cmake --build build/qemu-m3)");
   const auto dir = fresh_temp_dir();
   BakeOptions o = small_bake(dir / "qemu", dir / "cache");
   o.patch_size = 180;  // 92 patches: resident in the M3's 56 KiB arena
@@ -253,8 +274,8 @@ TEST(Bake, OnTheQemuCortexM3ImageMatchesTheEmulatorBitForBit) {
 // emulator's 16 KiB profile bakes, to the bit.
 TEST(Bake, OnTheQemuCortexM0ImageStreamsAndMatchesTheEmulatorBitForBit) {
   if (!std::filesystem::exists(qemu_image_path(*find_qemu_board("microbit"))))
-    GTEST_SKIP() << "no Cortex-M0 image at " << qemu_image_path(*find_qemu_board("microbit"))
-                 << " (cmake --preset qemu-microbit && cmake --build build/qemu-microbit)";
+    RADBAKE_SKIP_FOR_MISSING_TOOL("no Cortex-M0 image at " + qemu_image_path(*find_qemu_board("microbit")) +
+                                  " (cmake --preset qemu-microbit && cmake --build build/qemu-microbit)");
   const auto dir = fresh_temp_dir();
   BakeOptions o = small_bake(dir / "qemu", dir / "cache");
   o.patch_size = 180;   // 92 patches: too many for 12 KiB resident; every shot streams a column over the UART

@@ -19,6 +19,7 @@
 #include "bake/baker.h"
 #include "target/qemu_target.h"
 #include "bake_folder.h"
+#include "support/missing_tool.h"
 #include "test_support.h"
 
 namespace radbake::bake {
@@ -37,8 +38,7 @@ std::string missing(const char* board) {
   return "";
 }
 
-#define SKIP_WITHOUT(board) \
-  if (const std::string why = missing(board); !why.empty()) GTEST_SKIP() << why
+#define SKIP_WITHOUT(board) RADBAKE_SKIP_FOR_MISSING_TOOL(missing(board))
 
 // A shot's cost on each image, from docs/firmware-benchmarks.md: the instructions of one
 // receiver-channel update on the ideal path (the factor non-zero, every channel's update at least

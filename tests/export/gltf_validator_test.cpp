@@ -1,6 +1,7 @@
 // The Khronos glTF validator (tools/gltf-validator, installed by scripts/setup) on the .glb the
 // exporter writes for the project's Cornell box: no errors. Its warnings, infos and hints are
-// printed. Skipped, saying why, only when node was not found at configure time.
+// printed. Skipped, saying why, only when node was not found at configure time
+// (and then failed under scripts/test: support/missing_tool.h).
 #include <sys/wait.h>
 
 #include <cstdio>
@@ -13,6 +14,7 @@
 
 #include "cornell_bake.h"
 #include "export/scene_glb.h"
+#include "support/missing_tool.h"
 #include "test_support.h"
 
 namespace radbake::exporter {
@@ -40,8 +42,9 @@ class GltfValidator : public ::testing::Test {
  protected:
   void SetUp() override {
     if (std::string(RADBAKE_NODE).empty())
-      GTEST_SKIP() << "node was not found when the build was configured, so the Khronos glTF validator cannot run "
-                      "(Debian: apt-get install nodejs npm, then scripts/setup, then re-run cmake)";
+      RADBAKE_SKIP_FOR_MISSING_TOOL(
+          "node was not found when the build was configured, so the Khronos glTF validator cannot run "
+          "(Debian: apt-get install nodejs npm, then scripts/setup, then re-run cmake)");
     ASSERT_TRUE(std::filesystem::exists(std::filesystem::path(RADBAKE_GLTF_VALIDATOR) / "node_modules" / "gltf-validator"))
         << "the glTF validator is not installed in " << RADBAKE_GLTF_VALIDATOR << ": run scripts/setup";
   }

@@ -62,4 +62,6 @@ if(RADBAKE_ARM_CXX)
     set_tests_properties(image_stack_bound_refuses_${canary} PROPERTIES FIXTURES_REQUIRED canary_${canary}
       PASS_REGULAR_EXPRESSION "${message}")
   endforeach()
+else()
+  radbake_test_tool_missing("arm-none-eabi-g++ (Debian: gcc-arm-none-eabi), for the image checks' canaries")
 endif()

@@ -4,6 +4,7 @@
 // frames sent to the real image are refused and recovered from, and QEMU never outlives its
 // launcher. Skipped, saying why, only when QEMU or an image is missing (scripts/test builds them).
 #include "target/qemu_target.h"
+#include "support/missing_tool.h"
 
 #include <gtest/gtest.h>
 #include <signal.h>
@@ -38,8 +39,7 @@ std::string missing(const char* board) {
   return "";
 }
 
-#define SKIP_WITHOUT(board)                                          \
-  if (const std::string why = missing(board); !why.empty()) GTEST_SKIP() << why
+#define SKIP_WITHOUT(board) RADBAKE_SKIP_FOR_MISSING_TOOL(missing(board))
 
 // A streaming solve makes a round trip over the emulated UART per shot, so the tolerance is what
 // keeps it within seconds; it is the same on both sides of every comparison.

@@ -29,4 +29,6 @@ if(RADBAKE_QEMU_X86 AND _guest_kernels AND EXISTS /bin/busybox AND TARGET radbak
   add_test(NAME usb_guest_enumerates_lists_and_bakes_over_usb_and_hid
     COMMAND ${PROJECT_SOURCE_DIR}/scripts/usb-guest-test ${CMAKE_BINARY_DIR})
   set_tests_properties(usb_guest_enumerates_lists_and_bakes_over_usb_and_hid PROPERTIES TIMEOUT 170 RUN_SERIAL TRUE)
+elseif(TARGET radbake AND NOT CMAKE_CXX_FLAGS MATCHES "sanitize")
+  radbake_test_tool_missing("qemu-system-x86_64, a kernel in /boot or /bin/busybox (Debian: qemu-system-x86 linux-image-amd64 busybox-static), for the USB guest test")
 endif()
