@@ -20,6 +20,7 @@ if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64|i.86")
   add_library(radbake_solver_float_check OBJECT solver/southwell.cpp session/session.cpp
     ${PROJECT_SOURCE_DIR}/shared/protocol/crc32.cpp ${PROJECT_SOURCE_DIR}/shared/protocol/cobs.cpp
     ${PROJECT_SOURCE_DIR}/shared/protocol/frame.cpp ${PROJECT_SOURCE_DIR}/shared/protocol/messages.cpp
+    ${PROJECT_SOURCE_DIR}/shared/protocol/hid_report.cpp
     usb/usbd.cpp usb/descriptors.cpp usb/vendor_class.cpp usb/hid_class.cpp)
   target_include_directories(radbake_solver_float_check PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(radbake_solver_float_check PRIVATE radbake_shared)

@@ -13,11 +13,16 @@ add_executable(radbake_tests
   host/target_link_test.cpp
   host/missing_folders_test.cpp
   formfactor/cache_test.cpp
+  protocol/hid_report_test.cpp
+  protocol/messages_test.cpp
+  boards/udev_rules_test.cpp
   support/fixed_error_bound.cpp
   support/faulty_transport.cpp
 )
 target_link_libraries(radbake_tests PRIVATE radbake_host radbake_formfactor GTest::gtest_main)
 target_include_directories(radbake_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+# The udev rule cannot include the shared USB identity; its test reads it.
+target_compile_definitions(radbake_tests PRIVATE RADBAKE_UDEV_RULES="${PROJECT_SOURCE_DIR}/boards/udev/60-radbake.rules")
 radbake_warnings(radbake_tests)
 gtest_discover_tests(radbake_tests DISCOVERY_TIMEOUT 60)
 

@@ -3,6 +3,6 @@
 add_library(radbake_usb STATIC usbd.cpp descriptors.cpp vendor_class.cpp hid_class.cpp)
 add_library(radbake::usb ALIAS radbake_usb)
 target_include_directories(radbake_usb PUBLIC ${PROJECT_SOURCE_DIR}/firmware)
-target_link_libraries(radbake_usb PUBLIC radbake_shared)
+target_link_libraries(radbake_usb PUBLIC radbake_protocol)
 radbake_warnings(radbake_usb)
 radbake_firmware_flags(radbake_usb)

@@ -1,6 +1,8 @@
 #include "usb/descriptors.h"
 
+#include "radbake/protocol/hid_report.h"
 #include "radbake/protocol/wire.h"
+#include "radbake/usb_identity.h"
 #include "usb/usb_config.h"
 #include "usb/usb_spec.h"
 
@@ -10,16 +12,16 @@ namespace {
 using protocol::WireWriter;
 
 // Vendor usage page, one application collection, a 64-byte input and a 64-byte output report,
-// no report IDs: the reports host/transport/hid_reports.h frames the stream in.
+// no report IDs: the reports radbake/protocol/hid_report.h frames the stream in.
 constexpr uint8_t kReportDescriptor[] = {
-    0x06, config::kHidUsagePage & 0xFF, config::kHidUsagePage >> 8,  // Usage Page (vendor)
+    0x06, kHidUsagePage & 0xFF, kHidUsagePage >> 8,                  // Usage Page (vendor)
     0x09, 0x01,                                                      // Usage (1)
     0xA1, 0x01,                                                      // Collection (Application)
     0x09, 0x02,                                                      //   Usage (2)
     0x15, 0x00,                                                      //   Logical Minimum (0)
     0x26, 0xFF, 0x00,                                                //   Logical Maximum (255)
     0x75, 0x08,                                                      //   Report Size (8)
-    0x95, config::kMaxPacket,                                        //   Report Count (64)
+    0x95, protocol::kHidReportBytes,                                 //   Report Count (64)
     0x81, 0x02,                                                      //   Input (Data, Variable, Absolute)
     0x09, 0x03,                                                      //   Usage (3)
     0x91, 0x02,                                                      //   Output (Data, Variable, Absolute)
@@ -104,8 +106,8 @@ size_t device_descriptor(const UsbIdentity& identity, uint8_t* out, size_t capac
   w.u8(0);
   w.u8(0);
   w.u8(config::kMaxPacket0);
-  w.u16(config::kVendorId);
-  w.u16(config::kProductId);
+  w.u16(kUsbVendorId);
+  w.u16(kUsbProductId);
   w.u16(identity.device_release);
   w.u8(kStringManufacturer);
   w.u8(kStringProduct);
@@ -124,7 +126,7 @@ size_t configuration_descriptor(uint8_t* out, size_t capacity) {
   w.u8(0);     // no configuration string
   w.u8(0x80);  // bus powered, no remote wakeup
   w.u8(config::kMaxPowerMilliamps / 2);
-  interface(w, config::kVendorInterface, 0xFF);
+  interface(w, config::kVendorInterface, kUsbBulkInterfaceClass);
   endpoint(w, kEndpoints[0], 0);
   endpoint(w, kEndpoints[1], 0);
   interface(w, config::kHidInterface, 0x03);

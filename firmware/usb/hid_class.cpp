@@ -1,5 +1,6 @@
 #include "usb/hid_class.h"
 
+#include "radbake/protocol/hid_report.h"
 #include "usb/byte_queue.h"
 #include "usb/class_driver.h"
 #include "usb/usb_config.h"
@@ -8,15 +9,15 @@
 namespace radbake::fw::usb {
 namespace {
 
-constexpr size_t kReportBytes = config::kMaxPacket;
-constexpr size_t kReportPayloadMax = kReportBytes - 1;
+using protocol::kHidReportBytes;
+using protocol::kHidReportPayloadMax;
 constexpr uint8_t kReportTypeInput = 1;
 
 struct Hid {
   ByteQueue<config::kRxQueueBytes> rx;
   ByteQueue<config::kTxQueueBytes> tx;
-  uint8_t out_report[kReportBytes];
-  uint8_t in_report[kReportBytes];
+  uint8_t out_report[kHidReportBytes];
+  uint8_t in_report[kHidReportBytes];
   bool out_armed;
   bool in_busy;
   uint8_t idle_rate;  // SET_IDLE's, in 4 ms units; kept for GET_IDLE (reports go only on data)
@@ -27,31 +28,31 @@ struct Hid {
 Hid g_hid;
 
 void arm_out() {
-  if (g_hid.out_armed || g_hid.rx.space() < kReportPayloadMax) return;
-  g_hid.out_armed = usbd_xfer(config::kHidOut, g_hid.out_report, kReportBytes);
+  if (g_hid.out_armed || g_hid.rx.space() < kHidReportPayloadMax) return;
+  g_hid.out_armed = usbd_xfer(config::kHidOut, g_hid.out_report, kHidReportBytes);
 }
 
 void send_next() {
   if (g_hid.in_busy || g_hid.tx.size() == 0) return;
-  const size_t n = g_hid.tx.pop(g_hid.in_report + 1, kReportPayloadMax);
-  g_hid.in_report[0] = static_cast<uint8_t>(n);
-  for (size_t k = 1 + n; k < kReportBytes; ++k) g_hid.in_report[k] = 0;
-  g_hid.in_busy = usbd_xfer(config::kHidIn, g_hid.in_report, kReportBytes);
+  const size_t n = g_hid.tx.pop(g_hid.in_report + protocol::kHidReportStreamOffset, kHidReportPayloadMax);
+  protocol::finish_hid_report(g_hid.in_report, n);
+  g_hid.in_busy = usbd_xfer(config::kHidIn, g_hid.in_report, kHidReportBytes);
 }
 
 // One OUT report: its stream bytes into the queue, or counted as malformed.
 void take_report(uint16_t received) {
-  if (received == 0) {
-    ++g_hid.malformed;
-    return;
+  const protocol::HidReportView report = protocol::decode_hid_report(g_hid.out_report, received);
+  switch (report.status) {
+    case protocol::HidReportStatus::payload:
+      g_hid.rx.push(report.payload, report.length);  // fits: armed only with a report's room free
+      break;
+    case protocol::HidReportStatus::empty:
+      break;  // padding or keep-alive
+    case protocol::HidReportStatus::bad_length:
+    case protocol::HidReportStatus::truncated:
+      ++g_hid.malformed;
+      break;
   }
-  const uint8_t length = g_hid.out_report[0];
-  if (length == 0) return;  // padding or keep-alive
-  if (length > kReportPayloadMax || 1u + length > received) {
-    ++g_hid.malformed;
-    return;
-  }
-  g_hid.rx.push(g_hid.out_report + 1, length);  // fits: armed only with a report's room free
 }
 
 }  // namespace
@@ -74,7 +75,7 @@ void hid_open() {
 void hid_xfer_done(uint8_t endpoint, uint16_t length) {
   if (endpoint == config::kHidOut) {
     g_hid.out_armed = false;
-    take_report(length < kReportBytes ? length : static_cast<uint16_t>(kReportBytes));
+    take_report(length < kHidReportBytes ? length : static_cast<uint16_t>(kHidReportBytes));
     arm_out();
   } else {
     g_hid.in_busy = false;
@@ -87,9 +88,9 @@ ControlAnswer hid_control_request(const SetupPacket& s, uint8_t* buffer, size_t 
     case request::hid_get_report:
       // Reports travel on the interrupt endpoint; polled here, the device has nothing to say: an
       // empty input report, which the host's framing skips.
-      if (!is_in(s) || s.value != (kReportTypeInput << 8) || capacity < kReportBytes) return kStall;
-      for (size_t k = 0; k < kReportBytes; ++k) buffer[k] = 0;
-      return {true, static_cast<uint16_t>(kReportBytes)};
+      if (!is_in(s) || s.value != (kReportTypeInput << 8) || capacity < kHidReportBytes) return kStall;
+      protocol::finish_hid_report(buffer, 0);
+      return {true, static_cast<uint16_t>(kHidReportBytes)};
     case request::hid_set_idle:
       if (is_in(s) || s.length != 0) return kStall;
       g_hid.idle_rate = static_cast<uint8_t>(s.value >> 8);

@@ -1,4 +1,4 @@
-// The HID interface's byte stream, in 64-byte reports framed as host/transport/hid_reports.h
+// The HID interface's byte stream, in 64-byte reports framed as radbake/protocol/hid_report.h
 // says: byte 0 the count of stream bytes (1..63) in bytes 1..63, the rest zero; 0 means none.
 #pragma once
 

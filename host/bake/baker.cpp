@@ -1,9 +1,11 @@
 #include "bake/baker.h"
 
 #include <algorithm>
+#include <cctype>
 #include <chrono>
 #include <cmath>
 #include <stdexcept>
+#include <string>
 
 #include "bake/bake_state.h"
 #include "bake/display_stage.h"
@@ -109,17 +111,12 @@ const char* units_source_name(scene::UnitsSource s) {
   return "?";
 }
 
-const char* request_name(protocol::MessageType t) {
-  switch (t) {
-    case protocol::MessageType::hello: return "hello";
-    case protocol::MessageType::begin_scene: return "begin_scene";
-    case protocol::MessageType::patches: return "patches";
-    case protocol::MessageType::column: return "column";
-    case protocol::MessageType::solve: return "solve";
-    case protocol::MessageType::status: return "status";
-    case protocol::MessageType::read_result: return "read_result";
-    default: return "other";
-  }
+// report.json's keys for the bytes sent per request: the protocol's names in lower case ("begin_scene").
+std::string request_key(protocol::MessageType t) {
+  std::string key = protocol::message_type_name(t);
+  std::transform(key.begin(), key.end(), key.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return key;
 }
 
 // The stages in the order they ran (or would have), each with whether it ran, its time and why not.
@@ -335,7 +332,7 @@ BakeResult Baker::bake(const BakeOptions& o) {
     for (const auto& [type, bytes] : after.bytes_by_request) {
       const auto was = before.bytes_by_request.find(type);
       const std::uint64_t sent = bytes - (was == before.bytes_by_request.end() ? 0 : was->second);
-      if (sent > 0) by_request[request_name(type)] = sent;
+      if (sent > 0) by_request[request_key(type)] = sent;
     }
     report["link"] = {{"bytes_sent", after.bytes_sent - before.bytes_sent},
                       {"bytes_sent_by_request", by_request},

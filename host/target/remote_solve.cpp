@@ -23,7 +23,7 @@ std::vector<std::uint8_t> payload_of(const Message& m) {
 protocol::StatusReply status_of(const Answer& a) {
   protocol::StatusReply s{};
   if (a.type != MessageType::status_reply || !protocol::decode(a.payload.data(), a.payload.size(), &s))
-    throw LinkError(std::string("expected STATUS_REPLY, got ") + message_type_name(a.type));
+    throw LinkError(std::string("expected STATUS_REPLY, got ") + protocol::message_type_name(a.type));
   return s;
 }
 

@@ -5,28 +5,11 @@
 namespace radbake {
 namespace {
 
+using protocol::message_type_name;
 using protocol::MessageType;
 constexpr std::size_t kLargestAnswer = 0xFFFF;  // any payload a target may send
 
 }  // namespace
-
-const char* message_type_name(MessageType type) {
-  switch (type) {
-    case MessageType::hello: return "HELLO";
-    case MessageType::begin_scene: return "BEGIN_SCENE";
-    case MessageType::patches: return "PATCHES";
-    case MessageType::column: return "COLUMN";
-    case MessageType::solve: return "SOLVE";
-    case MessageType::status: return "STATUS";
-    case MessageType::read_result: return "READ_RESULT";
-    case MessageType::hello_reply: return "HELLO_REPLY";
-    case MessageType::ok: return "OK";
-    case MessageType::error: return "ERROR";
-    case MessageType::status_reply: return "STATUS_REPLY";
-    case MessageType::result: return "RESULT";
-  }
-  return "unknown";
-}
 
 TargetLink::TargetLink(Transport& transport, LinkOptions options)
     : transport_(transport),

@@ -58,8 +58,6 @@ struct Answer {
   std::vector<std::uint8_t> payload;
 };
 
-const char* message_type_name(protocol::MessageType type);
-
 class TargetLink {
  public:
   explicit TargetLink(Transport& transport, LinkOptions options = {});

@@ -37,6 +37,8 @@ target_include_directories(radbake_transport PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/
 # Private: no public header of this library includes libusb.h or hidapi.h (only the internal
 # descriptor and error-mapping headers do, and the tests link the libraries themselves).
 target_link_libraries(radbake_transport PRIVATE PkgConfig::RADBAKE_LIBUSB PkgConfig::RADBAKE_HIDAPI)
+# The USB identity and the HID report framing the firmware uses too (shared/).
+target_link_libraries(radbake_transport PUBLIC radbake_protocol)
 target_compile_features(radbake_transport PUBLIC cxx_std_20)
 radbake_warnings(radbake_transport)
 

@@ -6,6 +6,7 @@
 #include <map>
 #include <memory>
 
+#include "radbake/usb_identity.h"
 #include "transport/device_list.h"
 #include "transport/hid_errors.h"
 #include "transport/hid_library.h"
@@ -30,7 +31,7 @@ void list_hid_devices(const DeviceListOptions& options, DeviceListing& listing) 
     if (info->path == nullptr) continue;
     const UsbId id{info->vendor_id, info->product_id};
     const bool ours = std::find(options.ids.begin(), options.ids.end(), id) != options.ids.end();
-    const bool vendor_page = info->usage_page == radbake_hid_usage_page;
+    const bool vendor_page = info->usage_page == kHidUsagePage;
     if (!ours && !(options.any_vendor_page_hid && vendor_page)) continue;
     if (by_path.count(info->path) != 0) continue;
 

@@ -11,6 +11,8 @@
 #include <stdexcept>
 #include <vector>
 
+#include "radbake/protocol/hid_report.h"
+#include "radbake/usb_identity.h"
 #include "transport/deadline.h"
 #include "transport/hid_library.h"
 #include "transport/hid_reports.h"
@@ -48,7 +50,7 @@ Candidate choose(const HidTarget& target, const std::string& name) {
     Candidate& c = by_path[info->path];
     c.path = info->path;
     c.serial = serial;
-    c.vendor_page = c.vendor_page || info->usage_page == radbake_hid_usage_page;
+    c.vendor_page = c.vendor_page || info->usage_page == kHidUsagePage;
   }
   std::vector<Candidate> found;
   for (auto& [path, c] : by_path)
@@ -112,14 +114,14 @@ void HidTransport::write(std::span<const std::uint8_t> bytes) {
   for (const HidReport& report : split_into_reports(bytes)) {
     // hidapi's convention: byte 0 is the report ID, 0 for a device without numbered reports;
     // the kernel strips it, so the device receives exactly the 64-byte report.
-    std::array<std::uint8_t, 1 + hid_report_size> buffer{};
+    std::array<std::uint8_t, 1 + protocol::kHidReportBytes> buffer{};
     std::copy(report.begin(), report.end(), buffer.begin() + 1);
     errno = 0;
     const int n = hid_write(device_, buffer.data(), buffer.size());
     if (n < 0) fail(HidOperation::write, errno);
     // Kernels count the report-ID byte or not depending on the path the report takes; fewer than
     // the report itself is a short write either way.
-    if (static_cast<std::size_t>(n) < hid_report_size)
+    if (static_cast<std::size_t>(n) < protocol::kHidReportBytes)
       throw TransportError(TransportError::Kind::io,
                            description_ + ": short HID write (" + std::to_string(n) + " bytes)");
   }
@@ -144,13 +146,13 @@ std::size_t HidTransport::read(std::span<std::uint8_t> out, std::chrono::millise
       if (filled > 0 || deadline.expired()) return filled;
       continue;
     }
-    const HidReportView view = parse_report({report.data(), static_cast<std::size_t>(n)});
-    if (view.status == HidReportStatus::payload) {
-      filled += pending_.deliver(view.payload, out.subspan(filled));
+    const protocol::HidReportView view = protocol::decode_hid_report(report.data(), static_cast<std::size_t>(n));
+    if (view.status == protocol::HidReportStatus::payload) {
+      filled += pending_.deliver({view.payload, view.length}, out.subspan(filled));
       if (!pending_.empty() || filled == out.size()) return filled;
       continue;
     }
-    if (view.status == HidReportStatus::empty)
+    if (view.status == protocol::HidReportStatus::empty)
       ++empty_reports_;
     else
       ++malformed_reports_;

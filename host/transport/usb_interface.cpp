@@ -2,11 +2,15 @@
 
 #include <libusb.h>
 
+#include "radbake/usb_identity.h"
+
 namespace radbake {
 namespace {
 
+static_assert(kUsbBulkInterfaceClass == LIBUSB_CLASS_VENDOR_SPEC, "the bulk link is on a vendor-specific interface");
+
 std::optional<UsbBulkInterface> match(const libusb_interface_descriptor& setting) {
-  if (setting.bInterfaceClass != LIBUSB_CLASS_VENDOR_SPEC) return std::nullopt;
+  if (setting.bInterfaceClass != kUsbBulkInterfaceClass) return std::nullopt;
   int outs = 0;
   int ins = 0;
   UsbBulkInterface found;

@@ -18,9 +18,10 @@ struct UsbBulkInterface {
   std::uint16_t max_packet_in = 0;
 };
 
-// The first interface setting of class 0xFF (vendor specific) with exactly one bulk OUT and one
-// bulk IN endpoint (endpoints of other types are allowed beside them). Addresses and packet
-// sizes come from the descriptor: the firmware may number or size them as its controller likes.
+// The first interface setting of class kUsbBulkInterfaceClass (0xFF, vendor specific) with
+// exactly one bulk OUT and one bulk IN endpoint (endpoints of other types are allowed beside
+// them). Addresses and packet sizes come from the descriptor: the firmware may number or size them
+// as its controller likes.
 std::optional<UsbBulkInterface> find_vendor_bulk_interface(const libusb_config_descriptor& config);
 
 }  // namespace radbake

@@ -4,6 +4,24 @@
 
 namespace radbake::protocol {
 
+const char* message_type_name(MessageType type) {
+  switch (type) {
+    case MessageType::hello: return "HELLO";
+    case MessageType::begin_scene: return "BEGIN_SCENE";
+    case MessageType::patches: return "PATCHES";
+    case MessageType::column: return "COLUMN";
+    case MessageType::solve: return "SOLVE";
+    case MessageType::status: return "STATUS";
+    case MessageType::read_result: return "READ_RESULT";
+    case MessageType::hello_reply: return "HELLO_REPLY";
+    case MessageType::ok: return "OK";
+    case MessageType::error: return "ERROR";
+    case MessageType::status_reply: return "STATUS_REPLY";
+    case MessageType::result: return "RESULT";
+  }
+  return "unknown";
+}
+
 const char* error_code_name(ErrorCode code) {
   switch (code) {
     case ErrorCode::bad_cobs: return "malformed frame stuffing";

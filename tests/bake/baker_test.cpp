@@ -4,7 +4,9 @@
 #include "bake/baker.h"
 
 #include <fstream>
+#include <set>
 #include <sstream>
+#include <string>
 
 #include <gtest/gtest.h>
 
@@ -169,6 +171,11 @@ TEST(Bake, AKeptBakerChangesMaterialsOnAResidentTargetWithoutResendingFormFactor
   EXPECT_GT(first.report["link"]["bytes_sent_by_request"].value("column", 0), 0);
   EXPECT_EQ(second.report["link"]["bytes_sent_by_request"].value("column", 0), 0);
   EXPECT_GT(second.report["link"]["bytes_sent_by_request"].value("patches", 0), 0);
+  // Keyed by the requests' names as report.json has always spelled them.
+  const std::set<std::string> request_keys{"hello", "begin_scene", "patches", "column", "solve", "status", "read_result"};
+  for (const auto& [key, bytes] : first.report["link"]["bytes_sent_by_request"].items())
+    EXPECT_TRUE(request_keys.contains(key)) << key;
+  EXPECT_TRUE(first.report["link"]["bytes_sent_by_request"].contains("begin_scene"));
   // And the answer is the one a fresh target, sent everything, gives.
   o.out = dir / "fresh";
   Baker().bake(o);

@@ -16,16 +16,16 @@ std::vector<std::uint8_t> pattern(std::size_t length) {
   return bytes;
 }
 
+// The framing itself is tested with the shared code (tests/protocol/hid_report_test.cpp); these
+// test the host's splitting and joining of whole streams.
 TEST(HidReports, LayoutIsLengthByteThenPayload) {
-  EXPECT_EQ(hid_report_size, 64u);
-  EXPECT_EQ(hid_report_payload_max, 63u);
   const auto reports = split_into_reports(std::vector<std::uint8_t>{0xAA, 0xBB, 0xCC});
   ASSERT_EQ(reports.size(), 1u);
   EXPECT_EQ(reports[0][0], 3);
   EXPECT_EQ(reports[0][1], 0xAA);
   EXPECT_EQ(reports[0][2], 0xBB);
   EXPECT_EQ(reports[0][3], 0xCC);
-  for (std::size_t i = 4; i < hid_report_size; ++i) EXPECT_EQ(reports[0][i], 0) << "padding at " << i;
+  for (std::size_t i = 4; i < protocol::kHidReportBytes; ++i) EXPECT_EQ(reports[0][i], 0) << "padding at " << i;
 }
 
 class HidRoundTrip : public testing::TestWithParam<std::size_t> {};
@@ -36,7 +36,7 @@ TEST_P(HidRoundTrip, SplitsIntoCeilLengthOver63ReportsAndJoinsBack) {
   const auto reports = split_into_reports(stream);
   const std::size_t expected_reports = (length + 62) / 63;
   EXPECT_EQ(reports.size(), expected_reports);
-  EXPECT_EQ(hid_report_count(length), expected_reports);
+  EXPECT_EQ(protocol::hid_report_count(length), expected_reports);
   for (std::size_t r = 0; r < reports.size(); ++r) {
     const std::size_t expected_payload = r + 1 < reports.size() ? 63 : length - 63 * r;
     EXPECT_EQ(reports[r][0], expected_payload) << "report " << r;
@@ -48,16 +48,6 @@ TEST_P(HidRoundTrip, SplitsIntoCeilLengthOver63ReportsAndJoinsBack) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Lengths, HidRoundTrip, testing::Values(0, 1, 62, 63, 64, 126, 127, 1000));
-
-TEST(HidReports, ExpectedReportCounts) {
-  EXPECT_EQ(hid_report_count(0), 0u);
-  EXPECT_EQ(hid_report_count(1), 1u);
-  EXPECT_EQ(hid_report_count(63), 1u);
-  EXPECT_EQ(hid_report_count(64), 2u);
-  EXPECT_EQ(hid_report_count(126), 2u);
-  EXPECT_EQ(hid_report_count(127), 3u);
-  EXPECT_EQ(hid_report_count(1000), 16u);
-}
 
 TEST(HidReports, JoinSkipsEmptyReportsAndCountsThem) {
   HidReport empty{};
@@ -83,21 +73,7 @@ TEST(HidReports, JoinRefusesLengthOver63AndCountsIt) {
   EXPECT_EQ(joined.empty_reports, 0u);
 }
 
-TEST(HidReports, ParseReportClassifiesEachShape) {
-  const std::vector<std::uint8_t> ok{2, 0x10, 0x20, 0, 0};
-  const HidReportView view = parse_report(ok);
-  EXPECT_EQ(view.status, HidReportStatus::payload);
-  ASSERT_EQ(view.payload.size(), 2u);
-  EXPECT_EQ(view.payload[0], 0x10);
-  EXPECT_EQ(view.payload[1], 0x20);
-
-  EXPECT_EQ(parse_report(std::vector<std::uint8_t>{0, 1, 2}).status, HidReportStatus::empty);
-  EXPECT_EQ(parse_report(std::vector<std::uint8_t>{64}).status, HidReportStatus::bad_length);
-  // Arrived shorter than its length byte says (a short read): its bytes cannot be trusted.
-  EXPECT_EQ(parse_report(std::vector<std::uint8_t>{5, 1, 2}).status, HidReportStatus::truncated);
-  EXPECT_EQ(parse_report(std::vector<std::uint8_t>{}).status, HidReportStatus::truncated);
-  EXPECT_TRUE(parse_report(std::vector<std::uint8_t>{64}).payload.empty());
-
+TEST(HidReports, AppendDropsATruncatedReportAndKeepsTheNext) {
   JoinedStream joined;
   append_report(joined, std::vector<std::uint8_t>{5, 1, 2});
   append_report(joined, std::vector<std::uint8_t>{1, 9});

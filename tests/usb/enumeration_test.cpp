@@ -4,6 +4,8 @@
 
 #include <string>
 
+#include "radbake/protocol/hid_report.h"
+#include "radbake/usb_identity.h"
 #include "transport/usb_ids.h"
 #include "usb/test_device.h"
 #include "usb/usb_config.h"
@@ -123,11 +125,15 @@ TEST_F(Enumeration, StallsTheDeviceQualifierAsAFullSpeedOnlyDevice) {
   EXPECT_EQ(accepted(get_descriptor(descriptor::device, 0, 18)), kDevice);
 }
 
+// The hand-written descriptors above carry the identity radbake/usb_identity.h gives the host to
+// look for (so the stack's descriptors, equal to them, do too).
 TEST(UsbIdentity, MatchesWhatTheHostLooksFor) {
-  EXPECT_EQ(config::kVendorId, radbake::radbake_usb_vid);
-  EXPECT_EQ(config::kProductId, radbake::radbake_usb_pid);
-  EXPECT_EQ(config::kHidUsagePage, radbake::radbake_hid_usage_page);
-  EXPECT_EQ(kReportDescriptor[1] | kReportDescriptor[2] << 8, radbake::radbake_hid_usage_page);
+  EXPECT_EQ(kDevice[8] | kDevice[9] << 8, radbake::kUsbVendorId);
+  EXPECT_EQ(kDevice[10] | kDevice[11] << 8, radbake::kUsbProductId);
+  EXPECT_EQ(radbake::radbake_usb_id, (radbake::UsbId{radbake::kUsbVendorId, radbake::kUsbProductId}));
+  EXPECT_EQ(kConfiguration[9 + 5], radbake::kUsbBulkInterfaceClass) << "interface 0's class";
+  EXPECT_EQ(kReportDescriptor[1] | kReportDescriptor[2] << 8, radbake::kHidUsagePage);
+  EXPECT_EQ(kReportDescriptor[17], radbake::protocol::kHidReportBytes) << "Report Count";
 }
 
 TEST(UsbIdentity, SerialNumbersDifferPerBoardAndEncodeEveryNibble) {

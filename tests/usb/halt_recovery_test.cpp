@@ -148,9 +148,9 @@ TEST_F(HaltedMidTransfer, HidInHaltedBetweenReportsOfAFrameSendsTheRestAfterClea
   ASSERT_NE(joined.bytes.back(), 0) << "the halt must fall inside a reply";
   halt_then_clear(config::kHidIn, [&] { return bus.in(config::kHidIn).handshake; });
   const Bytes rest = drain_in(config::kHidIn, 0);
-  ASSERT_EQ(rest.size() % radbake::hid_report_size, 0u) << "whole reports only";
-  for (std::size_t at = 0; at < rest.size(); at += radbake::hid_report_size)
-    radbake::append_report(joined, std::span<const std::uint8_t>(rest.data() + at, radbake::hid_report_size));
+  ASSERT_EQ(rest.size() % protocol::kHidReportBytes, 0u) << "whole reports only";
+  for (std::size_t at = 0; at < rest.size(); at += protocol::kHidReportBytes)
+    radbake::append_report(joined, std::span<const std::uint8_t>(rest.data() + at, protocol::kHidReportBytes));
   EXPECT_EQ(joined.malformed_reports, 0u);
   expect_every_reply(joined.bytes, protocol::LinkKind::usb_hid);
 }

@@ -11,7 +11,9 @@
 #include <thread>
 
 #include "radbake/protocol/frame.h"
+#include "radbake/protocol/hid_report.h"
 #include "radbake/protocol/messages.h"
+#include "radbake/usb_identity.h"
 #include "session/session.h"
 #include "transport/hid_reports.h"
 #include "usb/descriptors.h"
@@ -126,8 +128,8 @@ class UsbredirDevice : public ::testing::Test {
 
 TEST_F(UsbredirDevice, AnnouncesAFullSpeedDeviceWithTheStacksInterfacesAndEndpoints) {
   EXPECT_EQ(guest->connect->speed, usb_redir_speed_full);
-  EXPECT_EQ(guest->connect->vendor_id, usb::config::kVendorId);
-  EXPECT_EQ(guest->connect->product_id, usb::config::kProductId);
+  EXPECT_EQ(guest->connect->vendor_id, kUsbVendorId);
+  EXPECT_EQ(guest->connect->product_id, kUsbProductId);
   EXPECT_EQ(guest->connect->device_version_bcd, usb::bcd_release(0, 1, 0));
   ASSERT_TRUE(guest->interfaces.has_value());
   ASSERT_EQ(guest->interfaces->interface_count, 2u);
@@ -157,8 +159,8 @@ TEST_F(UsbredirDevice, ALinuxEnumerationGetsTheDescriptorsAndConfiguresTheDevice
   EXPECT_EQ(device[0], 18);
   EXPECT_EQ(device[1], usb::descriptor::device);
   EXPECT_EQ(device[7], 64);  // bMaxPacketSize0
-  EXPECT_EQ(device[8] | device[9] << 8, usb::config::kVendorId);
-  EXPECT_EQ(device[10] | device[11] << 8, usb::config::kProductId);
+  EXPECT_EQ(device[8] | device[9] << 8, kUsbVendorId);
+  EXPECT_EQ(device[10] | device[11] << 8, kUsbProductId);
   // Strings: the language list, and the serial number as the hex of the unique id.
   EXPECT_EQ(descriptor(usb::descriptor::string, 0, 255), (Bytes{4, usb::descriptor::string, 0x09, 0x04}));
   const Bytes serial = descriptor(usb::descriptor::string, device[16], 255, usb::kLanguageEnglishUs);
@@ -248,7 +250,7 @@ TEST_F(UsbredirDevice, AHelloInHidReportsGetsItsReplyInInterruptInReports) {
   JoinedStream joined;
   for (const DataAnswer& p : guest->interrupt_in) {
     EXPECT_EQ(p.status, usb_redir_success);
-    EXPECT_EQ(p.data.size(), hid_report_size) << "every report is a whole 64 bytes";
+    EXPECT_EQ(p.data.size(), protocol::kHidReportBytes) << "every report is a whole 64 bytes";
     append_report(joined, p.data);
   }
   EXPECT_EQ(joined.malformed_reports, 0u);

@@ -42,6 +42,10 @@ enum class MessageType : uint8_t {
   result = 0x85,
 };
 
+// The protocol's name for a type, as this header's comments and the host's messages spell it:
+// "HELLO", "BEGIN_SCENE", "STATUS_REPLY"; "unknown" for a value that is none of them.
+const char* message_type_name(MessageType type);
+
 enum class LinkKind : uint8_t { byte_stream = 1, uart = 2, usb_bulk = 3, usb_hid = 4 };
 enum class SolveMode : uint8_t { resident = 1, streaming = 2 };
 
