@@ -1,5 +1,7 @@
 // `radbake bake` as a library: scene → patches → form factors → quantised → solved on a target →
-// patches.csv, lightmaps, view.png, scene.glb and report.json in one output folder.
+// patches.csv, lightmaps, view.png, scene.glb and report.json in one output folder. Each stage is a
+// function of its own (bake/*_stage.h) with its part of the report; the Baker runs them in order
+// and applies the stage rule.
 //
 // The stage rule (DESIGN.md): a re-bake into the same folder compares what it was given with what
 // the folder's last bake used (bake/bake_state.h) and runs only what changed: the view only → the
@@ -12,44 +14,15 @@
 #pragma once
 
 #include <filesystem>
-#include <functional>
 #include <memory>
-#include <optional>
 #include <string>
 #include <vector>
 
 #include <nlohmann/json.hpp>
 
-#include "bake/quality.h"
-#include "target/remote_solve.h"
+#include "bake/bake_options.h"
 
 namespace radbake::bake {
-
-struct BakeOptions {
-  std::filesystem::path scene;
-  std::filesystem::path out;
-  std::string target = "emulator";
-  std::vector<std::string> emulator_args;  // e.g. {"--profile", "16k"}
-  TargetMode mode = TargetMode::automatic;
-  // Count the target's instructions in the solve into report["solve"]["instructions"]; a qemu:
-  // target only (bake/target_connection.h). Its QEMU ends after the solve to complete the counts,
-  // so a kept Baker does not keep a counting target for the next bake.
-  bool count_instructions = false;
-  Quality quality = Quality::normal;
-  // Overrides of the preset; unset means the preset's value.
-  std::optional<double> patch_size;  // scene units
-  std::optional<double> tolerance;
-  std::optional<std::uint32_t> max_shots;
-  std::optional<std::string> ff_method;
-  std::optional<int> ff_samples, ff_resolution, ff_bits;
-  std::optional<std::string> camera;  // "eye,target,up,fov"
-  std::string units;                  // --units; empty: the file's or a guess
-  std::filesystem::path cache_dir;    // empty: FormFactorCache::default_directory()
-  bool use_cache = true;
-  int threads = 0;
-  // Called with a stage's name and the fraction done; never from two threads at once.
-  std::function<void(const std::string& stage, double fraction)> progress;
-};
 
 struct BakeResult {
   nlohmann::json report;  // what report.json holds
@@ -57,7 +30,7 @@ struct BakeResult {
   std::filesystem::path out;
 };
 
-class TargetConnection;
+struct ResidentTarget;
 
 class Baker {
  public:
@@ -68,8 +41,7 @@ class Baker {
   BakeResult bake(const BakeOptions& options);
 
  private:
-  struct Resident;  // the target and what it holds, between bakes
-  std::unique_ptr<Resident> resident_;
+  std::unique_ptr<ResidentTarget> resident_;  // the target and what it holds, between bakes
 };
 
 }  // namespace radbake::bake

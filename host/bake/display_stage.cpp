@@ -44,7 +44,7 @@ double bake_exposure(const scene::Scene& scene, const scene::PatchMesh& mesh, co
 
 }  // namespace
 
-nlohmann::json write_display(const std::filesystem::path& dir, const scene::Scene& scene, const scene::PatchMesh& mesh,
+DisplayReport write_display(const std::filesystem::path& dir, const scene::Scene& scene, const scene::PatchMesh& mesh,
                              const std::vector<glm::dvec3>& radiosity, const DisplayOptions& options) {
   // The camera first: a bad one is the user's mistake and should fail before any work.
   const std::vector<render::ViewTriangle> triangles = render::view_triangles(scene, mesh);
@@ -80,16 +80,31 @@ nlohmann::json write_display(const std::filesystem::path& dir, const scene::Scen
 
   exporter::write_scene_glb(dir / "scene.glb", scene, mesh, {vertex, atlas.uv, lightmap_png, tone});
 
-  return {{"files", {"view.png", "lightmap.png", "lightmap.exr", "scene.glb", "view.exr"}},
-          {"tone_map", {{"exposure", tone.exposure}, {"curve", "clamp"}, {"text", image::to_string(tone)}}},
-          {"camera", {{"source", camera.description}, {"value", render::to_string(camera.camera)}}},
-          {"view", {{"width", view.width}, {"height", view.height}}},
+  return {.files = {"view.png", "lightmap.png", "lightmap.exr", "scene.glb", "view.exr"},
+          .exposure = tone.exposure,
+          .tone_map_text = image::to_string(tone),
+          .camera_source = camera.description,
+          .camera = render::to_string(camera.camera),
+          .view_width = view.width,
+          .view_height = view.height,
+          .lightmap_width = atlas.width,
+          .lightmap_height = atlas.height,
+          .charts = atlas.charts.size(),
+          .texels_per_unit = atlas.texels_per_unit,
+          .patches_without_texel = atlas.patches_without_texel};
+}
+
+nlohmann::json DisplayReport::to_json() const {
+  return {{"files", files},
+          {"tone_map", {{"exposure", exposure}, {"curve", "clamp"}, {"text", tone_map_text}}},
+          {"camera", {{"source", camera_source}, {"value", camera}}},
+          {"view", {{"width", view_width}, {"height", view_height}}},
           {"lightmap",
-           {{"width", atlas.width},
-            {"height", atlas.height},
-            {"charts", atlas.charts.size()},
-            {"texels_per_unit", atlas.texels_per_unit},
-            {"patches_without_texel", atlas.patches_without_texel},
+           {{"width", lightmap_width},
+            {"height", lightmap_height},
+            {"charts", charts},
+            {"texels_per_unit", texels_per_unit},
+            {"patches_without_texel", patches_without_texel},
             {"shading", "smooth (vertex radiosity interpolated in each patch), edges dilated"},
             {"uv", "TEXCOORD_1 in scene.glb; origin top left, v down"}}}};
 }

@@ -22,10 +22,23 @@ struct DisplayOptions {
   int view_width = 768, view_height = 768;
 };
 
-// Writes into `dir` (a staging folder); returns the report's "display" section (files, exposure,
-// tone map, camera, atlas size). Throws std::invalid_argument for a bad camera (unparseable, inside a
-// wall), std::runtime_error for a file that cannot be written.
-nlohmann::json write_display(const std::filesystem::path& dir, const scene::Scene& scene, const scene::PatchMesh& mesh,
+// report.json's "display": the files, the tone map, the camera and the atlas.
+struct DisplayReport {
+  std::vector<std::string> files;  // in the folder, in the order written
+  double exposure = 1;
+  std::string tone_map_text;  // image::to_string of the tone map
+  std::string camera_source, camera;
+  int view_width = 0, view_height = 0;
+  int lightmap_width = 0, lightmap_height = 0;
+  std::size_t charts = 0;
+  double texels_per_unit = 0;
+  int patches_without_texel = 0;
+  nlohmann::json to_json() const;
+};
+
+// Writes into `dir` (a staging folder). Throws std::invalid_argument for a bad camera (unparseable,
+// inside a wall), std::runtime_error for a file that cannot be written.
+DisplayReport write_display(const std::filesystem::path& dir, const scene::Scene& scene, const scene::PatchMesh& mesh,
                              const std::vector<glm::dvec3>& radiosity, const DisplayOptions& options);
 
 }  // namespace radbake::bake

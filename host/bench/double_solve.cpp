@@ -4,6 +4,7 @@
 #include <stdexcept>
 #include <utility>
 
+#include "bake/form_factor_stage.h"
 #include "bake/solve_problem.h"
 #include "formfactor/from_mesh.h"
 #include "reference/reference_solver.h"
@@ -32,9 +33,12 @@ DoubleSolve solve_in_double(const std::filesystem::path& scene_path, const Doubl
   const FormFactorScene ff_scene = form_factor_scene(mesh);
   out.seconds.mesh = seconds_since(start);
 
-  start = Clock::now();
-  const FormFactorMatrix f = compute_form_factors(ff_scene, spec.form_factors);
-  out.seconds.form_factors = seconds_since(start);
+  // The bake's form-factor stage, without its cache (the bench times every point's form factors,
+  // as its bakes run with the cache off) and without the cull (this solve takes every patch).
+  const bake::FormFactorStageResult ff =
+      bake::run_form_factor_stage(mesh, ff_scene, {spec.form_factors, false, {}, false, {}});
+  const FormFactorMatrix& f = ff.matrix;
+  out.seconds.form_factors = ff.run.seconds;
 
   start = Clock::now();
   std::vector<int> solved(mesh.patches.size());

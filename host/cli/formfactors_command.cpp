@@ -4,17 +4,15 @@
 // (row sums, reciprocity, zeros, time, and the patches culled because they see nothing: see
 // formfactor/cull.h) goes to stdout, as JSON with --json. The CSV keeps every patch; the patch
 // table says which are culled.
-#include <chrono>
 #include <cstdio>
 #include <iomanip>
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "bake/form_factor_stage.h"
 #include "commands.h"
-#include "formfactor/cache.h"
 #include "formfactor/cull.h"
 #include "formfactor/from_mesh.h"
-#include "formfactor/matrix_stats.h"
 #include "formfactor/method.h"
 #include "io/atomic_file.h"
 #include "io/missing_folders.h"
@@ -61,6 +59,15 @@ void write_outputs(const FormFactorsOptions& o, const scene::PatchMesh& mesh, co
   });
 }
 
+// The command's own report, older than report.json's: culled surfaces are listed as "surfaces", each
+// with its index and name (report.json's "by_surface" names them only), and without the reason.
+nlohmann::json culled_json(const bake::CullReport& cull) {
+  nlohmann::json surfaces = nlohmann::json::array();
+  for (const bake::CulledSurfaceReport& c : cull.by_surface)
+    surfaces.push_back({{"surface", c.surface}, {"name", c.name}, {"patches", c.patches}, {"area", c.area}});
+  return {{"patches", cull.patches}, {"area", cull.area}, {"column_flux", cull.column_flux}, {"surfaces", surfaces}};
+}
+
 int run_formfactors(const FormFactorsOptions& o) {
   scene::LoadOptions load;
   if (!o.units.empty()) load.metres_per_unit = scene::parse_units(o.units);
@@ -70,52 +77,36 @@ int run_formfactors(const FormFactorsOptions& o) {
   const scene::PatchMesh mesh = scene::mesh_scene(loaded.scene, {o.patch_size});
   const FormFactorScene s = form_factor_scene(mesh);
 
-  // The cache key names the method and every parameter that changes the numbers (not threads).
-  const FormFactorCache cache(o.cache_dir.empty() ? FormFactorCache::default_directory() : std::filesystem::path(o.cache_dir));
-  const std::uint64_t key = form_factor_key(s, form_factor_method_key(o.method));
   Progress progress("form factors", o.quiet || o.json);
-  const auto start = std::chrono::steady_clock::now();
-  std::optional<FormFactorMatrix> cached = o.no_cache ? std::nullopt : cache.load(key);
-  const bool hit = cached.has_value();
-  const FormFactorMatrix f = hit ? std::move(*cached) : compute_form_factors(s, o.method, [&](double done) { progress.update(done); });
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const bake::FormFactorStageResult ff = bake::run_form_factor_stage(
+      mesh, s, {o.method, !o.no_cache, o.cache_dir, true, [&](double done) { progress.update(done); }});
   progress.done();
-  if (!hit && !o.no_cache) {
-    try {
-      cache.store(key, f);
-    } catch (const std::exception& e) {
-      std::fprintf(stderr, "radbake formfactors: warning: not cached: %s\n", e.what());
-    }
-  }
-  std::vector<int> patch_surface;
-  for (const scene::Patch& p : mesh.patches) patch_surface.push_back(p.surface);
-  const CullResult cull = cull_unseen_patches(s, f, patch_surface);
+  if (!ff.not_cached.empty()) std::fprintf(stderr, "radbake formfactors: warning: not cached: %s\n", ff.not_cached.c_str());
+  const FormFactorMatrix& f = ff.matrix;
+  const CullResult& cull = *ff.cull;
   write_outputs(o, mesh, f, cull);
-  const MatrixStats st = matrix_stats(s, f);
-  nlohmann::json culled_surfaces = nlohmann::json::array();
+  const MatrixStats& st = ff.stats;
+  const bake::CullReport culled = bake::cull_report(cull, loaded.scene);
   std::string culled_text;
-  for (const CulledSurface& c : cull.culled_by_surface) {
-    const std::string& name = loaded.scene.surfaces[static_cast<std::size_t>(c.surface)].name;
-    culled_surfaces.push_back({{"surface", c.surface}, {"name", name}, {"patches", c.patches}, {"area", c.area}});
-    culled_text += (culled_text.empty() ? " (" : ", ") + name + " " + std::to_string(c.patches);
-  }
+  for (const bake::CulledSurfaceReport& c : culled.by_surface)
+    culled_text += (culled_text.empty() ? " (" : ", ") + c.name + " " + std::to_string(c.patches);
   if (!culled_text.empty()) culled_text += ")";
-  const nlohmann::json report{{"scene", o.scene},         {"method", o.method.name},
-                              {"patches", f.patch_count}, {"occluder_faces", s.occluders.size()},
-                              {"seconds", seconds},       {"row_sum", {{"min", st.min_row_sum}, {"mean", st.mean_row_sum}, {"max", st.max_row_sum}}},
-                              {"max_reciprocity_error", st.max_reciprocity_error},
-                              {"zero_fraction", st.zero_fraction},
-                              {"cache", o.no_cache ? "off" : hit ? "hit" : "miss"},
-                              {"culled", {{"patches", cull.culled.size()}, {"area", cull.culled_area}, {"column_flux", cull.culled_column_flux},
-                                          {"surfaces", culled_surfaces}}},
-                              {"out", o.out}};
+  nlohmann::json report = bake::matrix_stats_json(st);
+  report.update({{"scene", o.scene},
+                 {"method", o.method.name},
+                 {"patches", f.patch_count},
+                 {"occluder_faces", s.occluders.size()},
+                 {"seconds", ff.seconds},
+                 {"cache", bake::to_string(ff.cache)},
+                 {"culled", culled_json(culled)},
+                 {"out", o.out}});
   if (o.json) std::printf("%s\n", report.dump(2).c_str());
   else
     std::printf("%d patches, %s (cache %s): %.3f s; row sums %.6f..%.6f (mean %.6f), reciprocity error %.2g, %.1f%% zero; "
                 "culled %zu patches, area %.6g%s; wrote %s\n",
-                f.patch_count, o.method.name.c_str(), o.no_cache ? "off" : hit ? "hit" : "miss", seconds, st.min_row_sum, st.max_row_sum, st.mean_row_sum,
-                st.max_reciprocity_error, 100 * st.zero_fraction, cull.culled.size(), cull.culled_area, culled_text.c_str(),
-                o.out.c_str());
+                f.patch_count, o.method.name.c_str(), bake::to_string(ff.cache), ff.seconds, st.min_row_sum, st.max_row_sum,
+                st.mean_row_sum, st.max_reciprocity_error, 100 * st.zero_fraction, cull.culled.size(), cull.culled_area,
+                culled_text.c_str(), o.out.c_str());
   return 0;
 }
 

@@ -1,0 +1,92 @@
+// The form-factor stage, the one every command runs (bake, formfactors, the bench's double solve):
+// the matrix from the cache or computed (and stored), what it says about its own quality, and the
+// patches it shows see nothing, which leave the solve (formfactor/cull.h).
+//
+// Its report parts: FormFactorReport is report.json's "form_factors" (quantisation aside: the
+// quantise stage adds it), CullReport is report.json's "scene"."culled".
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "formfactor/cull.h"
+#include "formfactor/matrix_stats.h"
+#include "formfactor/method.h"
+#include "formfactor/patch_geometry.h"
+#include "scene/mesher.h"
+#include "scene/scene.h"
+
+namespace radbake::bake {
+
+enum class CacheOutcome { off, hit, miss };
+const char* to_string(CacheOutcome outcome);  // "off", "hit", "miss", as the reports spell them
+
+struct FormFactorStageOptions {
+  FormFactorMethod method;
+  bool use_cache = true;              // false: compute afresh and do not store
+  std::filesystem::path cache_dir;    // empty: FormFactorCache::default_directory()
+  // The bench's double-precision reference solves every patch (its figures predate culling), and
+  // skips the cull's copy of the matrix.
+  bool cull = true;
+  std::function<void(double fraction)> progress;
+};
+
+struct FormFactorStageResult {
+  FormFactorMatrix matrix;  // every patch of the mesh
+  std::string method_key;   // form_factor_method_key(method): the method and the parameters that change the numbers
+  std::uint64_t key = 0;    // the cache key (form_factor_stage_key)
+  CacheOutcome cache = CacheOutcome::off;
+  FormFactorRunStats run;   // zero on a cache hit: nothing ran
+  MatrixStats stats;
+  std::optional<CullResult> cull;  // when options.cull
+  double seconds = 0;              // cache, computation, store and stats; not the cull
+  std::string not_cached;          // why a computed matrix could not be stored; empty when it was (or not asked)
+};
+
+// The cache key of the form factors of `scene` by `method`; the bake's geometry key.
+std::uint64_t form_factor_stage_key(const FormFactorScene& scene, const FormFactorMethod& method);
+
+// `ff_scene` is form_factor_scene(mesh), which the caller has (its key decides the stage rule).
+// Throws what compute_form_factors throws (bad method or parameters).
+FormFactorStageResult run_form_factor_stage(const scene::PatchMesh& mesh, const FormFactorScene& ff_scene,
+                                            const FormFactorStageOptions& options);
+
+// row_sum {min, mean, max}, max_reciprocity_error, zero_fraction: the matrix's quality as both the
+// bake's report and `radbake formfactors` state it.
+nlohmann::json matrix_stats_json(const MatrixStats& stats);
+
+struct FormFactorReport {
+  std::string method;      // the method's name
+  std::string parameters;  // its key text
+  std::uint64_t key = 0;   // written as 16 hex digits
+  CacheOutcome cache = CacheOutcome::off;
+  std::uint64_t rays = 0, pairs = 0;
+  MatrixStats stats;
+  nlohmann::json to_json() const;
+};
+FormFactorReport form_factor_report(const FormFactorStageResult& result, const FormFactorMethod& method);
+
+struct CulledSurfaceReport {
+  int surface = 0;
+  std::string name;
+  int patches = 0;
+  double area = 0;  // scene units²
+};
+
+struct CullReport {
+  std::size_t patches = 0;
+  double area = 0;  // scene units²
+  std::vector<CulledSurfaceReport> by_surface;
+  double column_flux = 0;  // CullResult::culled_column_flux
+  // report.json's: by_surface names each surface by name, with the reason for the cull.
+  nlohmann::json to_json() const;
+};
+CullReport cull_report(const CullResult& cull, const scene::Scene& scene);
+
+}  // namespace radbake::bake

@@ -1,0 +1,59 @@
+#include "bake/quantise_stage.h"
+
+#include <stdexcept>
+
+#include "bake/solve_problem.h"
+
+namespace radbake::bake {
+namespace {
+
+// The quantised scene, or the quantiser's refusal with what the user can change: row sums above 1
+// come from form factors that overestimate (ray casting with few samples between patches that
+// share an edge), not from the scene.
+QuantisedScene quantise_for_target(const RadiosityProblem& problem, const QuantiseStageInput& in) {
+  try {
+    return quantise(problem, {in.form_factor_bits, kRadiosityBoundBitsMax});
+  } catch (const std::domain_error& e) {
+    std::string hint;
+    if (in.stats.max_row_sum > 1.0)
+      hint = "; the form factors' row sums reach " + std::to_string(in.stats.max_row_sum) + " with " + in.method_key +
+             ": try a more accurate method (--quality high, --ff-method high, or more --ff-samples)";
+    throw std::domain_error(e.what() + hint);
+  }
+}
+
+}  // namespace
+
+QuantiseStageResult run_quantise_stage(const QuantiseStageInput& in) {
+  const RadiosityProblem problem = solve_problem(in.scene, in.mesh, in.form_factors, in.solved);
+  QuantiseStageResult r{quantise_for_target(problem, in), problem.channel_count, {}};
+  const QuantisedScene& q = r.quantised;
+  r.report = {.bits = in.form_factor_bits,
+              .max_column_energy_error = q.max_column_energy_error,
+              .zeroed_form_factors = q.zeroed_form_factors,
+              .zero_fraction = q.zero_fraction,
+              .energy_error_fraction = q.energy_error_fraction,
+              .energy_error_abs_fraction = q.energy_error_abs_fraction,
+              .zeroed_energy_fraction = q.zeroed_energy_fraction,
+              .zeroed_emitters = q.zeroed_emitters,
+              .zeroed_emission_fraction = q.zeroed_emission_fraction,
+              .max_row_sum = q.max_row_sum,
+              .max_reflectance_error = q.max_reflectance_error};
+  return r;
+}
+
+nlohmann::json QuantisationReport::to_json() const {
+  return {{"bits", bits},
+          {"max_column_energy_error", max_column_energy_error},
+          {"zeroed_form_factors", zeroed_form_factors},
+          {"zero_fraction", zero_fraction},
+          {"energy_error_fraction", energy_error_fraction},
+          {"energy_error_abs_fraction", energy_error_abs_fraction},
+          {"zeroed_energy_fraction", zeroed_energy_fraction},
+          {"zeroed_emitters", zeroed_emitters},
+          {"zeroed_emission_fraction", zeroed_emission_fraction},
+          {"max_row_sum", max_row_sum},
+          {"max_reflectance_error", max_reflectance_error}};
+}
+
+}  // namespace radbake::bake

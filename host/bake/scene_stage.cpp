@@ -1,0 +1,78 @@
+#include "bake/scene_stage.h"
+
+#include <stdexcept>
+
+#include "formfactor/from_mesh.h"
+#include "scene/load_scene.h"
+#include "scene/units.h"
+
+namespace radbake::bake {
+namespace {
+
+const char* units_source_name(scene::UnitsSource s) {
+  switch (s) {
+    case scene::UnitsSource::format: return "format";
+    case scene::UnitsSource::option: return "option";
+    case scene::UnitsSource::guessed: return "guessed";
+  }
+  return "?";
+}
+
+}  // namespace
+
+LoadedScene run_load_stage(const std::filesystem::path& file, const std::string& units) {
+  scene::LoadOptions load;
+  if (!units.empty()) load.metres_per_unit = scene::parse_units(units);
+  scene::LoadResult loaded = scene::load_scene(file, load);
+  LoadedScene r{std::move(loaded.scene), {}};
+  for (const scene::Diagnostic& d : loaded.warnings) r.warnings.push_back(scene::to_string(d));
+  return r;
+}
+
+MeshedScene run_mesh_stage(const std::filesystem::path& file, const scene::Scene& scene, double patch_size) {
+  scene::PatchMesh mesh = scene::mesh_scene(scene, {patch_size});
+  if (mesh.patches.empty()) throw std::invalid_argument(file.string() + ": no surface reflects or emits: nothing to solve");
+  FormFactorScene ff_scene = form_factor_scene(mesh);
+  return {std::move(mesh), std::move(ff_scene)};
+}
+
+SceneReport scene_report(const std::filesystem::path& file, const LoadedScene& loaded, const scene::PatchMesh& mesh,
+                         double patch_size) {
+  const scene::Scene& scene = loaded.scene;
+  SceneReport r;
+  r.file = file.string();
+  r.metres_per_unit = scene.metres_per_unit;
+  r.units_source = units_source_name(scene.units_source);
+  r.surfaces = scene.surfaces.size();
+  r.occluder_surfaces = mesh.occluder_surfaces.size();
+  r.occluder_faces = mesh.occluder_faces.size();
+  r.patch_size = patch_size;
+  r.patches = mesh.patches.size();
+  r.channels = mesh.channel_count();
+  r.warnings = loaded.warnings;
+  for (int s : mesh.occluder_surfaces)
+    r.surfaces_dropped.push_back({scene.surfaces.at(static_cast<std::size_t>(s)).name,
+                                  "neither reflects nor emits: blocks light only, not solved"});
+  r.patches_solved = mesh.patches.size();
+  return r;
+}
+
+nlohmann::json SceneReport::to_json() const {
+  nlohmann::json dropped = nlohmann::json::array();
+  for (const DroppedSurface& d : surfaces_dropped) dropped.push_back({{"surface", d.surface}, {"reason", d.reason}});
+  nlohmann::json j{{"file", file},
+                   {"units", {{"metres_per_unit", metres_per_unit}, {"source", units_source}}},
+                   {"surfaces", surfaces},
+                   {"occluder_surfaces", occluder_surfaces},
+                   {"occluder_faces", occluder_faces},
+                   {"patch_size", patch_size},
+                   {"patches", patches},
+                   {"channels", channels},
+                   {"warnings", warnings},
+                   {"surfaces_dropped", dropped},
+                   {"patches_solved", patches_solved}};
+  if (culled) j["culled"] = culled->to_json();
+  return j;
+}
+
+}  // namespace radbake::bake

@@ -1,0 +1,61 @@
+// The first two stages of a bake, which always run (they are how a re-bake learns what changed):
+// load the scene file, and mesh it into patches. Their report part is report.json's "scene"; the
+// form-factor stage adds what it culled.
+#pragma once
+
+#include <cstddef>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "bake/form_factor_stage.h"
+#include "formfactor/patch_geometry.h"
+#include "scene/mesher.h"
+#include "scene/scene.h"
+
+namespace radbake::bake {
+
+struct LoadedScene {
+  scene::Scene scene;
+  std::vector<std::string> warnings;  // the loader's, as text
+};
+
+// `units`: --units ("mm", "cm", "m" or metres per unit), empty for the file's or a guess. Throws
+// scene::SceneError for a bad file, std::invalid_argument for bad units.
+LoadedScene run_load_stage(const std::filesystem::path& file, const std::string& units);
+
+struct MeshedScene {
+  scene::PatchMesh mesh;
+  FormFactorScene form_factor_scene;  // the patches and occluders as the form factors see them
+};
+
+// Throws std::invalid_argument naming `file` when no surface reflects or emits.
+MeshedScene run_mesh_stage(const std::filesystem::path& file, const scene::Scene& scene, double patch_size);
+
+struct DroppedSurface {
+  std::string surface;
+  std::string reason;
+};
+
+struct SceneReport {
+  std::string file;
+  double metres_per_unit = 1;
+  std::string units_source;  // "format", "option", "guessed"
+  std::size_t surfaces = 0, occluder_surfaces = 0, occluder_faces = 0;
+  double patch_size = 0;  // scene units
+  std::size_t patches = 0;
+  int channels = 0;
+  std::vector<std::string> warnings;
+  std::vector<DroppedSurface> surfaces_dropped;
+  std::size_t patches_solved = 0;
+  std::optional<CullReport> culled;  // when this bake culled (not when it reused a solve)
+  nlohmann::json to_json() const;
+};
+
+SceneReport scene_report(const std::filesystem::path& file, const LoadedScene& loaded, const scene::PatchMesh& mesh,
+                         double patch_size);
+
+}  // namespace radbake::bake

@@ -1,0 +1,113 @@
+#include "bake/solve_stage.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <utility>
+
+#include "bake/hex_text.h"
+
+namespace radbake::bake {
+namespace {
+
+TargetReport target_report(const TargetConnection& connection, const RemoteScene& scene, bool resent) {
+  const protocol::HelloReply& hello = connection.hello();
+  return {.spec = connection.spec(),
+          .name = std::string(hello.target_name, strnlen(hello.target_name, sizeof hello.target_name)),
+          .firmware = std::to_string(hello.firmware_major) + "." + std::to_string(hello.firmware_minor) + "." +
+                      std::to_string(hello.firmware_patch),
+          .build = hex16(hello.build_id).substr(8),
+          .arena_bytes = hello.arena_bytes,
+          .max_payload = hello.max_payload,
+          .mode = scene.mode() == protocol::SolveMode::resident ? "resident" : "streaming",
+          .form_factors_resent = resent};
+}
+
+// What the target ran inside the session's solve polling.
+InstructionsReport instructions_report(const ShotInstructions& counted, int icount_shift) {
+  return {static_cast<std::uint64_t>(counted.total()), counted.median(), counted.per_shot.size(),
+          counted.ticks_per_instruction, "QEMU -icount shift=" + std::to_string(icount_shift) + ", SysTick"};
+}
+
+}  // namespace
+
+SolveStageResult run_solve_stage(std::unique_ptr<ResidentTarget>& resident, const SolveStageInput& in,
+                                 QuantisedScene quantised) {
+  if (!resident || resident->identity != in.identity) {
+    resident = std::make_unique<ResidentTarget>();
+    resident->identity = in.identity;
+    resident->connection = std::make_unique<TargetConnection>(in.target);
+  }
+  ResidentTarget& r = *resident;
+  TargetLink& link = r.connection->link();
+  const LinkStats before = link.stats();
+  SolveStageResult out;
+  out.form_factors_kept = r.scene && r.geometry_key == in.geometry_key && r.scene->mode() == protocol::SolveMode::resident &&
+                          quantised.mantissa == r.quantised.mantissa && quantised.shift == r.quantised.shift;
+  r.quantised = std::move(quantised);
+  if (out.form_factors_kept) r.scene->update_materials(r.quantised);
+  else r.scene = std::make_unique<RemoteScene>(link, r.quantised, in.mode);
+  r.geometry_key = in.geometry_key;
+
+  RemoteSolveOptions solve_options;
+  solve_options.tolerance = in.tolerance;
+  solve_options.max_shots = in.max_shots;
+  solve_options.progress = [&](const protocol::StatusReply& s) {
+    const double emitted = static_cast<double>(s.emitted_power), unshot = static_cast<double>(s.unshot_power);
+    if (in.progress && emitted > 0 && unshot > 0)  // log progress from 1 down to the tolerance
+      in.progress(std::clamp(std::log(emitted / unshot) / std::log(1 / in.tolerance), 0.0, 1.0));
+  };
+  FixedSolveResult solution = r.scene->solve(solve_options);
+  if (in.progress) in.progress(1.0);
+
+  out.target = target_report(*r.connection, *r.scene, !out.form_factors_kept);
+  out.solve = {.shots = solution.report.shots,
+               .stop = fw::stop_reason_name(solution.report.stop),
+               .tolerance = in.tolerance,
+               .unshot_fraction = solution.unshot_fraction,
+               .lost_energy_fraction = solution.residue_fraction,
+               .saturations = solution.report.saturations,
+               .instructions = std::nullopt};
+  out.link = link_report(before, link.stats());
+  if (r.connection->counting()) {
+    // Its QEMU ends to complete the counts, so the next bake starts another (also when the count fails).
+    const std::unique_ptr<ResidentTarget> ended = std::move(resident);
+    ended->scene.reset();
+    out.solve.instructions =
+        instructions_report(ended->connection->end_and_count(solution.report.shots), ended->connection->icount_shift());
+  }
+  out.radiosity = std::move(solution.radiosity);
+  return out;
+}
+
+nlohmann::json TargetReport::to_json() const {
+  return {{"spec", spec},
+          {"name", name},
+          {"firmware", firmware},
+          {"build", build},
+          {"arena_bytes", arena_bytes},
+          {"max_payload", max_payload},
+          {"mode", mode},
+          {"form_factors_resent", form_factors_resent}};
+}
+
+nlohmann::json InstructionsReport::to_json() const {
+  return {{"total", total},
+          {"per_shot_median", per_shot_median},
+          {"shots_counted", shots_counted},
+          {"ticks_per_instruction", ticks_per_instruction},
+          {"method", method}};
+}
+
+nlohmann::json SolveReport::to_json() const {
+  nlohmann::json j{{"shots", shots},
+                   {"stop", stop},
+                   {"tolerance", tolerance},
+                   {"unshot_fraction", unshot_fraction},
+                   {"lost_energy_fraction", lost_energy_fraction},
+                   {"saturations", saturations}};
+  if (instructions) j["instructions"] = instructions->to_json();
+  return j;
+}
+
+}  // namespace radbake::bake

@@ -1,0 +1,26 @@
+// report.json's "stages", "stages_ran" and "stages_reused": the stages of a bake in the order they
+// ran (or would have), each with whether it ran, its time and, when it says something, why.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+namespace radbake::bake {
+
+struct StageEntry {
+  std::string stage;
+  bool ran = false;
+  double seconds = 0;
+  std::string note;  // empty: none in the report
+};
+
+struct StageLog {
+  std::vector<StageEntry> entries;
+  void add(std::string stage, bool ran, double seconds, std::string note = {});
+  // {"stages": [...], "stages_ran": [names], "stages_reused": [names]}, merged into the report.
+  nlohmann::json to_json() const;
+};
+
+}  // namespace radbake::bake
