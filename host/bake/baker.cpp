@@ -18,17 +18,64 @@ namespace {
 using Clock = std::chrono::steady_clock;
 double seconds_since(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
 
+// What the stages after the mesh read: the options, the settled numbers and the meshed scene.
+struct MeshedBake {
+  const BakeOptions& options;
+  const ResolvedSettings& settings;
+  const scene::Scene& scene;
+  const MeshedScene& meshed;
+  std::uint64_t geometry_key;
+};
+
+// Form factors (from the cache when only materials changed), cull, quantise and solve on the
+// target: what a bake runs unless the folder's last bake solved the same. Returns every mesh
+// patch's radiosity; fills the report's solve sections and warnings.
+std::vector<glm::dvec3> solve_afresh(const MeshedBake& b, std::unique_ptr<ResidentTarget>& resident, BakeReport& report,
+                                     std::vector<std::string>& warnings) {
+  const BakeOptions& o = b.options;
+  const auto progress = [&o](const char* stage) {
+    return [&o, stage](double f) { if (o.progress) o.progress(stage, f); };
+  };
+  const scene::PatchMesh& mesh = b.meshed.mesh;
+  const FormFactorStageResult ff = run_form_factor_stage(
+      mesh, b.meshed.form_factor_scene, {b.settings.form_factors, o.use_cache, o.cache_dir, true, progress("form factors")});
+  if (!ff.not_cached.empty()) warnings.push_back("form factors not cached: " + ff.not_cached);
+  const bool hit = ff.cache == CacheOutcome::hit;
+  report.stages.add("form_factors", !hit, ff.seconds, hit ? "from the form-factor cache" : "");
+  report.form_factors = form_factor_report(ff, b.settings.form_factors);
+  // Patches that see nothing (and so are seen by nothing) leave the solve: B = E for them.
+  const std::vector<int>& solved = ff.cull->kept;
+  report.scene.patches_solved = solved.size();
+  report.scene.culled = cull_report(*ff.cull, b.scene);
+  if (solved.empty()) throw std::invalid_argument(o.scene.string() + ": no patch sees another: nothing to solve");
+
+  auto start = Clock::now();
+  QuantiseStageResult q =
+      run_quantise_stage({b.scene, mesh, ff.matrix, solved, b.settings.form_factor_bits, ff.method_key, ff.stats});
+  report.quantisation = q.report;
+  report.stages.add("quantise", true, seconds_since(start));
+
+  start = Clock::now();
+  const TargetChoice target{o.target, o.emulator_args, o.count_instructions};
+  const SolveStageResult s = run_solve_stage(resident,
+                                             {target, target_identity(o), o.mode, b.geometry_key, b.settings.tolerance,
+                                              b.settings.max_shots, progress("solve")},
+                                             std::move(q.quantised));
+  report.target = s.target;
+  report.solve = s.solve;
+  report.link = s.link;
+  report.stages.add("solve", true, seconds_since(start), s.form_factors_kept ? "materials only: form factors kept on the target" : "");
+  return patch_radiosity(b.scene, mesh, solved, q.channel_count, s.radiosity);
+}
+
 }  // namespace
 
 Baker::Baker() = default;
 Baker::~Baker() = default;
 
 BakeResult Baker::bake(const BakeOptions& o) {
-  const auto progress = [&](const char* stage) {
-    return [&o, stage](double f) { if (o.progress) o.progress(stage, f); };
-  };
-  const TargetChoice target{o.target, o.emulator_args, o.count_instructions};
-  check_target_choice(target);  // a target that cannot do what is asked fails before the expensive stages
+  // A target that cannot do what is asked fails before the expensive stages.
+  check_target_choice({o.target, o.emulator_args, o.count_instructions});
   BakeResult result;
   BakeReport report;
 
@@ -57,33 +104,7 @@ BakeResult Baker::bake(const BakeOptions& o) {
     radiosity = previous->radiosity;
     report.reuse_solve_of(previous->report);
   } else {
-    const FormFactorStageResult ff = run_form_factor_stage(
-        mesh, meshed.form_factor_scene, {settings.form_factors, o.use_cache, o.cache_dir, true, progress("form factors")});
-    if (!ff.not_cached.empty()) result.warnings.push_back("form factors not cached: " + ff.not_cached);
-    report.stages.add("form_factors", ff.cache != CacheOutcome::hit, ff.seconds,
-                      ff.cache == CacheOutcome::hit ? "from the form-factor cache" : "");
-    report.form_factors = form_factor_report(ff, settings.form_factors);
-    // Patches that see nothing (and so are seen by nothing) leave the solve: B = E for them.
-    const std::vector<int>& solved = ff.cull->kept;
-    report.scene.patches_solved = solved.size();
-    report.scene.culled = cull_report(*ff.cull, scene);
-    if (solved.empty()) throw std::invalid_argument(o.scene.string() + ": no patch sees another: nothing to solve");
-
-    start = Clock::now();
-    QuantiseStageResult q =
-        run_quantise_stage({scene, mesh, ff.matrix, solved, settings.form_factor_bits, ff.method_key, ff.stats});
-    report.quantisation = q.report;
-    report.stages.add("quantise", true, seconds_since(start));
-
-    start = Clock::now();
-    const SolveStageResult s = run_solve_stage(resident_,
-        {target, target_identity(o), o.mode, geometry_key, settings.tolerance, settings.max_shots, progress("solve")},
-        std::move(q.quantised));
-    report.target = s.target;
-    report.solve = s.solve;
-    report.link = s.link;
-    report.stages.add("solve", true, seconds_since(start), s.form_factors_kept ? "materials only: form factors kept on the target" : "");
-    radiosity = patch_radiosity(scene, mesh, solved, q.channel_count, s.radiosity);
+    radiosity = solve_afresh({o, settings, scene, meshed, geometry_key}, resident_, report, result.warnings);
   }
 
   // Display, and the tables.

@@ -1,0 +1,78 @@
+// The form-factor stage every command runs: the cache's three outcomes, the cull on request, and
+// the report parts under report.json's keys.
+#include "bake/form_factor_stage.h"
+
+#include <gtest/gtest.h>
+
+#include "formfactor/from_mesh.h"
+#include "scene/load_scene.h"
+#include "test_support.h"
+
+namespace radbake::bake {
+namespace {
+
+using scene::testing::fresh_temp_dir;
+using scene::testing::project_scene;
+
+struct SmallBox {
+  scene::LoadResult loaded = scene::load_scene(project_scene("cornell-box.obj"));
+  scene::PatchMesh mesh = scene::mesh_scene(loaded.scene, {140});
+  FormFactorScene ff_scene = form_factor_scene(mesh);
+};
+
+FormFactorStageOptions raycast(const std::filesystem::path& cache) {
+  FormFactorStageOptions o;
+  o.method.name = "raycast";
+  o.method.samples = 4;
+  o.cache_dir = cache;
+  return o;
+}
+
+TEST(FormFactorStage, MissesThenHitsTheCacheWithTheSameMatrix) {
+  const SmallBox box;
+  const auto cache = fresh_temp_dir();
+  const FormFactorStageResult first = run_form_factor_stage(box.mesh, box.ff_scene, raycast(cache));
+  EXPECT_EQ(first.cache, CacheOutcome::miss);
+  EXPECT_TRUE(first.not_cached.empty());
+  EXPECT_GT(first.run.rays, 0u);
+  const FormFactorStageResult second = run_form_factor_stage(box.mesh, box.ff_scene, raycast(cache));
+  EXPECT_EQ(second.cache, CacheOutcome::hit);
+  EXPECT_EQ(second.key, first.key);
+  EXPECT_EQ(second.key, form_factor_stage_key(box.ff_scene, raycast(cache).method));
+  EXPECT_EQ(second.matrix.values, first.matrix.values);
+  EXPECT_EQ(second.run.rays, 0u);  // nothing ran
+  ASSERT_TRUE(second.cull.has_value());
+  EXPECT_EQ(second.cull->kept, first.cull->kept);
+}
+
+TEST(FormFactorStage, OffNeitherReadsNorStoresAndTheCullIsOnRequest) {
+  const SmallBox box;
+  const auto cache = fresh_temp_dir() / "cache";
+  FormFactorStageOptions o = raycast(cache);
+  o.use_cache = false;
+  o.cull = false;
+  const FormFactorStageResult r = run_form_factor_stage(box.mesh, box.ff_scene, o);
+  EXPECT_EQ(r.cache, CacheOutcome::off);
+  EXPECT_FALSE(r.cull.has_value());
+  EXPECT_FALSE(std::filesystem::exists(cache));
+  EXPECT_EQ(r.matrix.patch_count, static_cast<int>(box.mesh.patches.size()));
+}
+
+TEST(FormFactorStage, ReportsUnderReportJsonsKeys) {
+  const SmallBox box;
+  FormFactorStageOptions o = raycast({});
+  o.use_cache = false;
+  const FormFactorStageResult r = run_form_factor_stage(box.mesh, box.ff_scene, o);
+  const nlohmann::json ff = form_factor_report(r, o.method).to_json();
+  for (const char* key : {"method", "parameters", "key", "cache", "rays", "pairs", "row_sum", "max_reciprocity_error", "zero_fraction"})
+    EXPECT_TRUE(ff.contains(key)) << key;
+  EXPECT_EQ(ff.size(), 9u);
+  EXPECT_EQ(ff["cache"], "off");
+  EXPECT_EQ(ff["key"].get<std::string>().size(), 16u);
+  const nlohmann::json culled = cull_report(*r.cull, box.loaded.scene).to_json();
+  for (const char* key : {"patches", "area", "reason", "by_surface", "column_flux"}) EXPECT_TRUE(culled.contains(key)) << key;
+  EXPECT_EQ(culled.size(), 5u);
+}
+
+}  // namespace
+}  // namespace radbake::bake
