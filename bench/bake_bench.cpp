@@ -46,17 +46,17 @@ struct BakeScratch {
   }
 };
 
-void report_stages(benchmark::State& state, const nlohmann::json& report) {
-  state.counters["patches"] = report["scene"]["patches"].get<double>();
-  for (const auto& s : report["stages"])
-    if (s["ran"].get<bool>()) state.counters[s["stage"].get<std::string>() + "_s"] = s["seconds"].get<double>();
+void report_stages(benchmark::State& state, const bake::BakeReport& report) {
+  state.counters["patches"] = static_cast<double>(report.scene.patches);
+  for (const bake::StageEntry& s : report.stages.entries)
+    if (s.ran) state.counters[s.stage + "_s"] = s.seconds;
 }
 
 void BM_BakeFull(benchmark::State& state) {
   const BakeScratch scratch;
   bake::BakeOptions o = scratch.options(static_cast<double>(state.range(0)));
   o.use_cache = false;
-  nlohmann::json last;
+  bake::BakeReport last;
   for (auto _ : state) {
     std::filesystem::remove_all(o.out);  // no earlier bake to reuse
     last = bake::Baker().bake(o).report;
@@ -68,7 +68,7 @@ void BM_BakeMaterialChange(benchmark::State& state) {
   const BakeScratch scratch;
   const bake::BakeOptions o = scratch.options(static_cast<double>(state.range(0)));
   bake::Baker().bake(o);
-  nlohmann::json last;
+  bake::BakeReport last;
   bool dark = false;
   for (auto _ : state) {
     state.PauseTiming();
@@ -83,7 +83,7 @@ void BM_BakeViewChange(benchmark::State& state) {
   const BakeScratch scratch;
   bake::BakeOptions o = scratch.options(static_cast<double>(state.range(0)));
   bake::Baker().bake(o);
-  nlohmann::json last;
+  bake::BakeReport last;
   bool left = false;
   for (auto _ : state) {
     o.camera = (left = !left) ? "100,274,-800,278,274,280,0,1,0,40" : "450,274,-800,278,274,280,0,1,0,40";

@@ -2,25 +2,28 @@
 
 namespace radbake::bake {
 
-void BakeReport::reuse_solve_of(const nlohmann::json& previous) {
-  for (const char* section : {"form_factors", "target", "solve", "link"})
-    if (previous.contains(section)) reused_solve_sections[section] = previous[section];
-  scene.patches_solved = previous.value("scene", nlohmann::json::object()).value("patches_solved", scene.patches);
+bool BakeReport::reuse_solve_of(const nlohmann::json& previous) {
+  try {
+    const nlohmann::json& ff = previous.at("form_factors");
+    ff.get_to(form_factors);
+    ff.at("quantisation").get_to(quantisation);
+    previous.at("target").get_to(target);
+    previous.at("solve").get_to(solve);
+    previous.at("link").get_to(link);
+    scene.patches_solved = previous.at("scene").value("patches_solved", scene.patches);
+  } catch (const nlohmann::json::exception&) {
+    return false;
+  }
   stages.add("form_factors", false, 0, "reused: same geometry and method as the last bake in this folder");
   stages.add("quantise", false, 0, "reused with the solve");
   stages.add("solve", false, 0, "reused: same materials, bits, tolerance and target as the last bake");
+  return true;
 }
 
 nlohmann::json BakeReport::to_json() const {
-  nlohmann::json j = reused_solve_sections;
-  j["scene"] = scene.to_json();
-  j["quality"] = quality;
-  if (form_factors) j["form_factors"] = form_factors->to_json();
-  if (quantisation) j["form_factors"]["quantisation"] = quantisation->to_json();
-  if (target) j["target"] = target->to_json();
-  if (solve) j["solve"] = solve->to_json();
-  if (link) j["link"] = link->to_json();
-  if (display) j["display"] = display->to_json();
+  nlohmann::json j{{"scene", scene},     {"quality", quality}, {"form_factors", form_factors}, {"target", target},
+                   {"solve", solve},     {"link", link},       {"display", display}};
+  j["form_factors"]["quantisation"] = quantisation;
   j.update(stages.to_json());
   return j;
 }

@@ -2,7 +2,6 @@
 // new stage adds its part here as one more field, serialised under its own key.
 #pragma once
 
-#include <optional>
 #include <string>
 
 #include <nlohmann/json.hpp>
@@ -20,21 +19,19 @@ namespace radbake::bake {
 struct BakeReport {
   SceneReport scene;
   std::string quality;  // the preset's name
-  // The solve's sections, when this bake solved.
-  std::optional<FormFactorReport> form_factors;
-  std::optional<QuantisationReport> quantisation;  // written inside "form_factors"
-  std::optional<TargetReport> target;
-  std::optional<SolveReport> solve;
-  std::optional<LinkReport> link;
-  // When it reused the solve of the folder's last bake: that bake's "form_factors", "target",
-  // "solve" and "link", as it wrote them (those it had).
-  nlohmann::json reused_solve_sections = nlohmann::json::object();
-  std::optional<DisplayReport> display;
+  // The solve's sections: this bake's, or those of the folder's last bake when its solve is reused.
+  FormFactorReport form_factors;
+  QuantisationReport quantisation;  // written inside "form_factors"
+  TargetReport target;
+  SolveReport solve;
+  LinkReport link;
+  DisplayReport display;
   StageLog stages;
 
-  // Reuse the solve `previous` (the folder's last report.json) made: its sections and the count
-  // of patches it solved, and the stage log's entries for the stages that did not run.
-  void reuse_solve_of(const nlohmann::json& previous);
+  // Takes the solve's sections from `previous` (the folder's last report.json) with the count of
+  // patches it solved, and logs the stages that did not run. False when `previous` lacks a section
+  // (a report of an older radbake): the solve then runs again and writes every section afresh.
+  bool reuse_solve_of(const nlohmann::json& previous);
   nlohmann::json to_json() const;
 };
 

@@ -3,7 +3,6 @@
 #include <chrono>
 #include <stdexcept>
 
-#include "bake/bake_report.h"
 #include "bake/bake_state.h"
 #include "bake/patch_table.h"
 #include "bake/resolved_settings.h"
@@ -77,7 +76,7 @@ BakeResult Baker::bake(const BakeOptions& o) {
   // A target that cannot do what is asked fails before the expensive stages.
   check_target_choice({o.target, o.emulator_args, o.count_instructions});
   BakeResult result;
-  BakeReport report;
+  BakeReport& report = result.report;
 
   // Load and mesh: always, they are how a re-bake learns what changed.
   auto start = Clock::now();
@@ -100,9 +99,8 @@ BakeResult Baker::bake(const BakeOptions& o) {
   result.out = out.target();
   const std::optional<BakeState> previous = read_bake_state(out.target());
   std::vector<glm::dvec3> radiosity;
-  if (solve_reusable(previous, geometry_key, this_solve_key, mesh.patches.size())) {
+  if (solve_reusable(previous, geometry_key, this_solve_key, mesh.patches.size()) && report.reuse_solve_of(previous->report)) {
     radiosity = previous->radiosity;
-    report.reuse_solve_of(previous->report);
   } else {
     radiosity = solve_afresh({o, settings, scene, meshed, geometry_key}, resident_, report, result.warnings);
   }
@@ -113,9 +111,9 @@ BakeResult Baker::bake(const BakeOptions& o) {
   write_file_atomically(out.path() / "patches.csv", [&](std::ostream& s) { write_patch_table(s, scene, mesh, radiosity); });
   report.stages.add("display", true, seconds_since(start));
 
-  result.report = report.to_json();
-  write_file_atomically(out.path() / "report.json", [&](std::ostream& s) { s << result.report.dump(2) << '\n'; });
-  write_bake_state(out.path(), {geometry_key, this_solve_key, radiosity, result.report});
+  const nlohmann::json report_json = report.to_json();
+  write_file_atomically(out.path() / "report.json", [&](std::ostream& s) { s << report_json.dump(2) << '\n'; });
+  write_bake_state(out.path(), {geometry_key, this_solve_key, radiosity, report_json});
   out.commit();
   return result;
 }

@@ -18,14 +18,13 @@
 #include <string>
 #include <vector>
 
-#include <nlohmann/json.hpp>
-
 #include "bake/bake_options.h"
+#include "bake/bake_report.h"
 
 namespace radbake::bake {
 
 struct BakeResult {
-  nlohmann::json report;  // what report.json holds
+  BakeReport report;  // report.to_json() is what report.json holds
   std::vector<std::string> warnings;
   std::filesystem::path out;
 };

@@ -94,19 +94,19 @@ DisplayReport write_display(const std::filesystem::path& dir, const scene::Scene
           .patches_without_texel = atlas.patches_without_texel};
 }
 
-nlohmann::json DisplayReport::to_json() const {
-  return {{"files", files},
-          {"tone_map", {{"exposure", exposure}, {"curve", "clamp"}, {"text", tone_map_text}}},
-          {"camera", {{"source", camera_source}, {"value", camera}}},
-          {"view", {{"width", view_width}, {"height", view_height}}},
-          {"lightmap",
-           {{"width", lightmap_width},
-            {"height", lightmap_height},
-            {"charts", charts},
-            {"texels_per_unit", texels_per_unit},
-            {"patches_without_texel", patches_without_texel},
-            {"shading", "smooth (vertex radiosity interpolated in each patch), edges dilated"},
-            {"uv", "TEXCOORD_1 in scene.glb; origin top left, v down"}}}};
+void to_json(nlohmann::json& j, const DisplayReport& r) {
+  j = {{"files", r.files},
+      {"tone_map", {{"exposure", r.exposure}, {"curve", "clamp"}, {"text", r.tone_map_text}}},
+      {"camera", {{"source", r.camera_source}, {"value", r.camera}}},
+      {"view", {{"width", r.view_width}, {"height", r.view_height}}},
+      {"lightmap",
+       {{"width", r.lightmap_width},
+        {"height", r.lightmap_height},
+        {"charts", r.charts},
+        {"texels_per_unit", r.texels_per_unit},
+        {"patches_without_texel", r.patches_without_texel},
+        {"shading", "smooth (vertex radiosity interpolated in each patch), edges dilated"},
+        {"uv", "TEXCOORD_1 in scene.glb; origin top left, v down"}}}};
 }
 
 }  // namespace radbake::bake

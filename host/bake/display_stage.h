@@ -33,8 +33,8 @@ struct DisplayReport {
   std::size_t charts = 0;
   double texels_per_unit = 0;
   int patches_without_texel = 0;
-  nlohmann::json to_json() const;
 };
+void to_json(nlohmann::json& j, const DisplayReport& r);
 
 // Writes into `dir` (a staging folder). Throws std::invalid_argument for a bad camera (unparseable,
 // inside a wall), std::runtime_error for a file that cannot be written.

@@ -65,11 +65,26 @@ FormFactorReport form_factor_report(const FormFactorStageResult& r, const FormFa
   return {method.name, r.method_key, r.key, r.cache, r.run.rays, r.run.pairs, r.stats};
 }
 
-nlohmann::json FormFactorReport::to_json() const {
-  nlohmann::json j{{"method", method}, {"parameters", parameters}, {"key", hex16(key)},
-                   {"cache", to_string(cache)}, {"rays", rays}, {"pairs", pairs}};
-  j.update(matrix_stats_json(stats));
-  return j;
+void to_json(nlohmann::json& j, const FormFactorReport& r) {
+  j = {{"method", r.method}, {"parameters", r.parameters}, {"key", hex16(r.key)},
+       {"cache", to_string(r.cache)}, {"rays", r.rays}, {"pairs", r.pairs}};
+  j.update(matrix_stats_json(r.stats));
+}
+
+void from_json(const nlohmann::json& j, FormFactorReport& r) {
+  j.at("method").get_to(r.method);
+  j.at("parameters").get_to(r.parameters);
+  r.key = std::stoull(j.at("key").get<std::string>(), nullptr, 16);
+  const std::string cache = j.at("cache").get<std::string>();
+  r.cache = cache == "hit" ? CacheOutcome::hit : cache == "miss" ? CacheOutcome::miss : CacheOutcome::off;
+  j.at("rays").get_to(r.rays);
+  j.at("pairs").get_to(r.pairs);
+  const nlohmann::json& rows = j.at("row_sum");
+  rows.at("min").get_to(r.stats.min_row_sum);
+  rows.at("mean").get_to(r.stats.mean_row_sum);
+  rows.at("max").get_to(r.stats.max_row_sum);
+  j.at("max_reciprocity_error").get_to(r.stats.max_reciprocity_error);
+  j.at("zero_fraction").get_to(r.stats.zero_fraction);
 }
 
 CullReport cull_report(const CullResult& cull, const scene::Scene& scene) {
@@ -79,14 +94,14 @@ CullReport cull_report(const CullResult& cull, const scene::Scene& scene) {
   return r;
 }
 
-nlohmann::json CullReport::to_json() const {
+void to_json(nlohmann::json& j, const CullReport& r) {
   nlohmann::json surfaces = nlohmann::json::array();
-  for (const CulledSurfaceReport& s : by_surface) surfaces.push_back({{"surface", s.name}, {"patches", s.patches}, {"area", s.area}});
-  return {{"patches", patches},
-          {"area", area},
-          {"reason", "see no other patch: nothing can light them and nothing sees them"},
-          {"by_surface", surfaces},
-          {"column_flux", column_flux}};
+  for (const CulledSurfaceReport& s : r.by_surface) surfaces.push_back({{"surface", s.name}, {"patches", s.patches}, {"area", s.area}});
+  j = {{"patches", r.patches},
+       {"area", r.area},
+       {"reason", "see no other patch: nothing can light them and nothing sees them"},
+       {"by_surface", surfaces},
+       {"column_flux", r.column_flux}};
 }
 
 }  // namespace radbake::bake

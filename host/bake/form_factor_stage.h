@@ -68,8 +68,10 @@ struct FormFactorReport {
   CacheOutcome cache = CacheOutcome::off;
   std::uint64_t rays = 0, pairs = 0;
   MatrixStats stats;
-  nlohmann::json to_json() const;
 };
+void to_json(nlohmann::json& j, const FormFactorReport& r);
+// From a report.json's "form_factors" (a reused solve's); throws nlohmann::json::exception for a missing key.
+void from_json(const nlohmann::json& j, FormFactorReport& r);
 FormFactorReport form_factor_report(const FormFactorStageResult& result, const FormFactorMethod& method);
 
 struct CulledSurfaceReport {
@@ -84,9 +86,9 @@ struct CullReport {
   double area = 0;  // scene units²
   std::vector<CulledSurfaceReport> by_surface;
   double column_flux = 0;  // CullResult::culled_column_flux
-  // report.json's: by_surface names each surface by name, with the reason for the cull.
-  nlohmann::json to_json() const;
 };
+// report.json's: by_surface names each surface by name, with the reason for the cull.
+void to_json(nlohmann::json& j, const CullReport& r);
 CullReport cull_report(const CullResult& cull, const scene::Scene& scene);
 
 }  // namespace radbake::bake

@@ -34,16 +34,4 @@ LinkReport link_report(const LinkStats& before, const LinkStats& after) {
   return r;
 }
 
-nlohmann::json LinkReport::to_json() const {
-  nlohmann::json by_request = nlohmann::json::object();
-  for (const auto& [name, bytes] : bytes_sent_by_request) by_request[name] = bytes;
-  return {{"bytes_sent", bytes_sent},
-          {"bytes_sent_by_request", by_request},
-          {"bytes_received", bytes_received},
-          {"frames_sent", frames_sent},
-          {"frames_received", frames_received},
-          {"retransmits", retransmits},
-          {"timeouts", timeouts}};
-}
-
 }  // namespace radbake::bake

@@ -18,8 +18,10 @@ struct LinkReport {
   std::uint64_t bytes_received = 0;
   std::uint64_t frames_sent = 0, frames_received = 0;
   std::uint64_t retransmits = 0, timeouts = 0;
-  nlohmann::json to_json() const;
 };
+// Its fields are report.json's keys: one list for writing and reading back.
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(LinkReport, bytes_sent, bytes_sent_by_request, bytes_received, frames_sent, frames_received,
+                                   retransmits, timeouts)
 
 LinkReport link_report(const LinkStats& before, const LinkStats& after);
 

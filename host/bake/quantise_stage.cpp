@@ -42,18 +42,4 @@ QuantiseStageResult run_quantise_stage(const QuantiseStageInput& in) {
   return r;
 }
 
-nlohmann::json QuantisationReport::to_json() const {
-  return {{"bits", bits},
-          {"max_column_energy_error", max_column_energy_error},
-          {"zeroed_form_factors", zeroed_form_factors},
-          {"zero_fraction", zero_fraction},
-          {"energy_error_fraction", energy_error_fraction},
-          {"energy_error_abs_fraction", energy_error_abs_fraction},
-          {"zeroed_energy_fraction", zeroed_energy_fraction},
-          {"zeroed_emitters", zeroed_emitters},
-          {"zeroed_emission_fraction", zeroed_emission_fraction},
-          {"max_row_sum", max_row_sum},
-          {"max_reflectance_error", max_reflectance_error}};
-}
-
 }  // namespace radbake::bake

@@ -57,22 +57,21 @@ SceneReport scene_report(const std::filesystem::path& file, const LoadedScene& l
   return r;
 }
 
-nlohmann::json SceneReport::to_json() const {
+void to_json(nlohmann::json& j, const SceneReport& r) {
   nlohmann::json dropped = nlohmann::json::array();
-  for (const DroppedSurface& d : surfaces_dropped) dropped.push_back({{"surface", d.surface}, {"reason", d.reason}});
-  nlohmann::json j{{"file", file},
-                   {"units", {{"metres_per_unit", metres_per_unit}, {"source", units_source}}},
-                   {"surfaces", surfaces},
-                   {"occluder_surfaces", occluder_surfaces},
-                   {"occluder_faces", occluder_faces},
-                   {"patch_size", patch_size},
-                   {"patches", patches},
-                   {"channels", channels},
-                   {"warnings", warnings},
-                   {"surfaces_dropped", dropped},
-                   {"patches_solved", patches_solved}};
-  if (culled) j["culled"] = culled->to_json();
-  return j;
+  for (const DroppedSurface& d : r.surfaces_dropped) dropped.push_back({{"surface", d.surface}, {"reason", d.reason}});
+  j = {{"file", r.file},
+      {"units", {{"metres_per_unit", r.metres_per_unit}, {"source", r.units_source}}},
+      {"surfaces", r.surfaces},
+      {"occluder_surfaces", r.occluder_surfaces},
+      {"occluder_faces", r.occluder_faces},
+      {"patch_size", r.patch_size},
+      {"patches", r.patches},
+      {"channels", r.channels},
+      {"warnings", r.warnings},
+      {"surfaces_dropped", dropped},
+      {"patches_solved", r.patches_solved}};
+  if (r.culled) j["culled"] = *r.culled;
 }
 
 }  // namespace radbake::bake

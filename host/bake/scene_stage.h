@@ -52,8 +52,8 @@ struct SceneReport {
   std::vector<DroppedSurface> surfaces_dropped;
   std::size_t patches_solved = 0;
   std::optional<CullReport> culled;  // when this bake culled (not when it reused a solve)
-  nlohmann::json to_json() const;
 };
+void to_json(nlohmann::json& j, const SceneReport& r);
 
 SceneReport scene_report(const std::filesystem::path& file, const LoadedScene& loaded, const scene::PatchMesh& mesh,
                          double patch_size);

@@ -80,34 +80,24 @@ SolveStageResult run_solve_stage(std::unique_ptr<ResidentTarget>& resident, cons
   return out;
 }
 
-nlohmann::json TargetReport::to_json() const {
-  return {{"spec", spec},
-          {"name", name},
-          {"firmware", firmware},
-          {"build", build},
-          {"arena_bytes", arena_bytes},
-          {"max_payload", max_payload},
-          {"mode", mode},
-          {"form_factors_resent", form_factors_resent}};
+void to_json(nlohmann::json& j, const SolveReport& r) {
+  j = {{"shots", r.shots},
+       {"stop", r.stop},
+       {"tolerance", r.tolerance},
+       {"unshot_fraction", r.unshot_fraction},
+       {"lost_energy_fraction", r.lost_energy_fraction},
+       {"saturations", r.saturations}};
+  if (r.instructions) j["instructions"] = *r.instructions;
 }
 
-nlohmann::json InstructionsReport::to_json() const {
-  return {{"total", total},
-          {"per_shot_median", per_shot_median},
-          {"shots_counted", shots_counted},
-          {"ticks_per_instruction", ticks_per_instruction},
-          {"method", method}};
-}
-
-nlohmann::json SolveReport::to_json() const {
-  nlohmann::json j{{"shots", shots},
-                   {"stop", stop},
-                   {"tolerance", tolerance},
-                   {"unshot_fraction", unshot_fraction},
-                   {"lost_energy_fraction", lost_energy_fraction},
-                   {"saturations", saturations}};
-  if (instructions) j["instructions"] = instructions->to_json();
-  return j;
+void from_json(const nlohmann::json& j, SolveReport& r) {
+  j.at("shots").get_to(r.shots);
+  j.at("stop").get_to(r.stop);
+  j.at("tolerance").get_to(r.tolerance);
+  j.at("unshot_fraction").get_to(r.unshot_fraction);
+  j.at("lost_energy_fraction").get_to(r.lost_energy_fraction);
+  j.at("saturations").get_to(r.saturations);
+  if (j.contains("instructions")) r.instructions = j["instructions"].get<InstructionsReport>();
 }
 
 }  // namespace radbake::bake

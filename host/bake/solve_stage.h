@@ -46,8 +46,9 @@ struct TargetReport {
   std::uint16_t max_payload = 0;
   std::string mode;  // "resident" or "streaming"
   bool form_factors_resent = true;
-  nlohmann::json to_json() const;
 };
+// Its fields are report.json's keys: one list for writing and reading back.
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(TargetReport, spec, name, firmware, build, arena_bytes, max_payload, mode, form_factors_resent)
 
 struct InstructionsReport {
   std::uint64_t total = 0;  // unsigned, as a count is (and as report.json's reader reads it back)
@@ -55,8 +56,8 @@ struct InstructionsReport {
   std::size_t shots_counted = 0;
   double ticks_per_instruction = 0;
   std::string method;
-  nlohmann::json to_json() const;
 };
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(InstructionsReport, total, per_shot_median, shots_counted, ticks_per_instruction, method)
 
 struct SolveReport {
   std::uint32_t shots = 0;
@@ -65,8 +66,10 @@ struct SolveReport {
   double unshot_fraction = 0, lost_energy_fraction = 0;
   std::uint32_t saturations = 0;
   std::optional<InstructionsReport> instructions;  // a counting (qemu:) target only
-  nlohmann::json to_json() const;
 };
+// By hand: "instructions" is written only when there are some.
+void to_json(nlohmann::json& j, const SolveReport& r);
+void from_json(const nlohmann::json& j, SolveReport& r);  // throws nlohmann::json::exception
 
 struct SolveStageResult {
   std::vector<double> radiosity;  // [solved index · channels + channel], the scene's units

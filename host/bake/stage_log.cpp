@@ -8,15 +8,28 @@ void StageLog::add(std::string stage, bool ran, double seconds, std::string note
   entries.push_back({std::move(stage), ran, seconds, std::move(note)});
 }
 
+std::vector<std::string> StageLog::ran() const {
+  std::vector<std::string> names;
+  for (const StageEntry& e : entries)
+    if (e.ran) names.push_back(e.stage);
+  return names;
+}
+
+std::vector<std::string> StageLog::reused() const {
+  std::vector<std::string> names;
+  for (const StageEntry& e : entries)
+    if (!e.ran) names.push_back(e.stage);
+  return names;
+}
+
 nlohmann::json StageLog::to_json() const {
-  nlohmann::json stages = nlohmann::json::array(), ran = nlohmann::json::array(), reused = nlohmann::json::array();
+  nlohmann::json stages = nlohmann::json::array();
   for (const StageEntry& e : entries) {
     nlohmann::json j{{"stage", e.stage}, {"ran", e.ran}, {"seconds", e.seconds}};
     if (!e.note.empty()) j["note"] = e.note;
     stages.push_back(std::move(j));
-    (e.ran ? ran : reused).push_back(e.stage);
   }
-  return {{"stages", stages}, {"stages_ran", ran}, {"stages_reused", reused}};
+  return {{"stages", stages}, {"stages_ran", ran()}, {"stages_reused", reused()}};
 }
 
 }  // namespace radbake::bake

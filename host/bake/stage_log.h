@@ -19,6 +19,8 @@ struct StageEntry {
 struct StageLog {
   std::vector<StageEntry> entries;
   void add(std::string stage, bool ran, double seconds, std::string note = {});
+  std::vector<std::string> ran() const;     // names, in order: "stages_ran"
+  std::vector<std::string> reused() const;  // "stages_reused"
   // {"stages": [...], "stages_ran": [names], "stages_reused": [names]}, merged into the report.
   nlohmann::json to_json() const;
 };

@@ -32,29 +32,25 @@ TargetMode parse_mode(const std::string& m) {
   return TargetMode::automatic;
 }
 
+std::string joined(const std::vector<std::string>& names) {
+  std::string text;
+  for (const std::string& n : names) text += (text.empty() ? "" : ", ") + n;
+  return text;
+}
+
 void print_summary(const bake::BakeResult& r) {
-  const nlohmann::json& j = r.report;
-  std::printf("baked %s: %d patches (%d solved), %d channel%s\n", j["scene"]["file"].get<std::string>().c_str(),
-              j["scene"]["patches"].get<int>(), j["scene"].value("patches_solved", 0), j["scene"]["channels"].get<int>(),
-              j["scene"]["channels"].get<int>() == 1 ? "" : "s");
-  if (j.contains("solve"))
-    std::printf("solve on '%s' (%s): %llu shots, %s, unshot %.3g of emitted, saturations %llu\n",
-                j["target"]["name"].get<std::string>().c_str(), j["target"]["mode"].get<std::string>().c_str(),
-                j["solve"]["shots"].get<unsigned long long>(), j["solve"]["stop"].get<std::string>().c_str(),
-                j["solve"]["unshot_fraction"].get<double>(), j["solve"]["saturations"].get<unsigned long long>());
-  if (j.contains("solve") && j["solve"].contains("instructions")) {
-    const nlohmann::json& n = j["solve"]["instructions"];
-    std::printf("instructions in the solve: %lld over %llu shots, median %.0f a shot (%s)\n", n["total"].get<long long>(),
-                n["shots_counted"].get<unsigned long long>(), n["per_shot_median"].get<double>(),
-                n["method"].get<std::string>().c_str());
-  }
-  std::string ran, reused;
-  for (const auto& s : j["stages_ran"]) ran += (ran.empty() ? "" : ", ") + s.get<std::string>();
-  for (const auto& s : j["stages_reused"]) reused += (reused.empty() ? "" : ", ") + s.get<std::string>();
-  std::printf("stages run: %s%s%s\n", ran.c_str(), reused.empty() ? "" : "; reused: ", reused.c_str());
+  const bake::BakeReport& j = r.report;
+  std::printf("baked %s: %zu patches (%zu solved), %d channel%s\n", j.scene.file.c_str(), j.scene.patches,
+              j.scene.patches_solved, j.scene.channels, j.scene.channels == 1 ? "" : "s");
+  std::printf("solve on '%s' (%s): %u shots, %s, unshot %.3g of emitted, saturations %u\n", j.target.name.c_str(),
+              j.target.mode.c_str(), j.solve.shots, j.solve.stop.c_str(), j.solve.unshot_fraction, j.solve.saturations);
+  if (const auto& n = j.solve.instructions)
+    std::printf("instructions in the solve: %llu over %zu shots, median %.0f a shot (%s)\n",
+                static_cast<unsigned long long>(n->total), n->shots_counted, n->per_shot_median, n->method.c_str());
+  const std::string reused = joined(j.stages.reused());
+  std::printf("stages run: %s%s%s\n", joined(j.stages.ran()).c_str(), reused.empty() ? "" : "; reused: ", reused.c_str());
   std::printf("wrote %s/ (report.json, patches.csv", r.out.string().c_str());
-  if (j.contains("display") && j["display"].contains("files"))
-    for (const auto& f : j["display"]["files"]) std::printf(", %s", f.get<std::string>().c_str());
+  for (const std::string& f : j.display.files) std::printf(", %s", f.c_str());
   std::printf(")\n");
 }
 
@@ -76,7 +72,7 @@ int run_bake(BakeCommandOptions& o) {
   const bake::BakeResult r = baker.bake(o.bake);
   if (!quiet)
     for (const std::string& w : r.warnings) std::fprintf(stderr, "%s\n", w.c_str());
-  if (o.json) std::printf("%s\n", r.report.dump(2).c_str());
+  if (o.json) std::printf("%s\n", r.report.to_json().dump(2).c_str());
   else print_summary(r);
   return 0;
 }

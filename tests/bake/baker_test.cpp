@@ -45,12 +45,6 @@ BakeOptions small_bake(const std::filesystem::path& out, const std::filesystem::
   return o;
 }
 
-std::vector<std::string> names(const nlohmann::json& list) {
-  std::vector<std::string> v;
-  for (const auto& s : list) v.push_back(s.get<std::string>());
-  return v;
-}
-
 // The Cornell box in `dir` with its red wall reflecting `red`: called again on the same folder, the
 // materials change and the geometry does not.
 std::filesystem::path cornell_with_red(const std::filesystem::path& dir, const std::string& red) {
@@ -76,7 +70,7 @@ TEST(Bake, WritesTheTablesAndMatchesTheInProcessFirmwareBitForBit) {
   const auto dir = fresh_temp_dir();
   const BakeOptions o = small_bake(dir / "out", dir / "cache");
   const BakeResult r = Baker().bake(o);
-  EXPECT_EQ(names(r.report["stages_ran"]),
+  EXPECT_EQ(r.report.stages.ran(),
             (std::vector<std::string>{"load", "mesh", "form_factors", "quantise", "solve", "display"}));
 
   // The same inputs solved by the firmware core in this process: the emulator runs the same code.
@@ -97,7 +91,7 @@ TEST(Bake, WritesTheTablesAndMatchesTheInProcessFirmwareBitForBit) {
   const std::vector<glm::dvec3> got = radiosity_of(o.out);
   ASSERT_EQ(got.size(), want.size());
   for (std::size_t k = 0; k < want.size(); ++k) EXPECT_EQ(got[k], want[k]) << "patch " << k;
-  EXPECT_EQ(r.report["solve"]["shots"].get<std::uint32_t>(), expected.report.shots);
+  EXPECT_EQ(r.report.solve.shots, expected.report.shots);
 
   // patches.csv: the header the issue names, one row per patch, the light's emission on its rows.
   std::ifstream csv(o.out / "patches.csv");
@@ -119,14 +113,30 @@ TEST(Bake, WritesTheTablesAndMatchesTheInProcessFirmwareBitForBit) {
 TEST(Bake, AViewChangeRunsOnlyTheDisplay) {
   const auto dir = fresh_temp_dir();
   BakeOptions o = small_bake(dir / "out", dir / "cache");
-  Baker().bake(o);
+  const BakeResult solved = Baker().bake(o);
   const std::vector<glm::dvec3> first = radiosity_of(o.out);
   o.camera = "278,273,-800,278,273,0,0,1,0,39";
   const BakeResult r = Baker().bake(o);
-  EXPECT_EQ(names(r.report["stages_ran"]), (std::vector<std::string>{"load", "mesh", "display"}));
-  EXPECT_EQ(names(r.report["stages_reused"]), (std::vector<std::string>{"form_factors", "quantise", "solve"}));
+  EXPECT_EQ(r.report.stages.ran(), (std::vector<std::string>{"load", "mesh", "display"}));
+  EXPECT_EQ(r.report.stages.reused(), (std::vector<std::string>{"form_factors", "quantise", "solve"}));
   EXPECT_EQ(radiosity_of(o.out), first);
-  EXPECT_TRUE(r.report.contains("solve"));  // carried over from the bake that solved
+  EXPECT_EQ(r.report.solve.shots, solved.report.solve.shots);  // carried over from the bake that solved
+  EXPECT_EQ(r.report.to_json()["solve"], solved.report.to_json()["solve"]);
+}
+
+// A state whose report lacks a section of the solve (an older radbake's) cannot give a typed
+// report of that solve: the solve runs again, from the cached form factors.
+TEST(Bake, AnEarlierReportWithoutASolveSectionSolvesAgain) {
+  const auto dir = fresh_temp_dir();
+  const BakeOptions o = small_bake(dir / "out", dir / "cache");
+  const BakeResult first = Baker().bake(o);
+  nlohmann::json state = nlohmann::json::parse(read_text(bake_state_path(o.out)));
+  state["report"].erase("link");
+  scene::testing::write_file(o.out / ".radbake", "state.json", state.dump());
+  const BakeResult again = Baker().bake(o);
+  EXPECT_EQ(again.report.stages.ran(), (std::vector<std::string>{"load", "mesh", "quantise", "solve", "display"}));
+  EXPECT_EQ(again.report.form_factors.cache, CacheOutcome::hit);
+  EXPECT_EQ(again.report.solve.shots, first.report.solve.shots);
 }
 
 TEST(Bake, AMaterialChangeSolvesAgainWithTheCachedFormFactors) {
@@ -137,9 +147,9 @@ TEST(Bake, AMaterialChangeSolvesAgainWithTheCachedFormFactors) {
   const double red_before = total_red(o.out);
   cornell_with_red(dir / "scene", "0.2 0.065 0.05");
   const BakeResult second = Baker().bake(o);
-  EXPECT_EQ(names(second.report["stages_ran"]), (std::vector<std::string>{"load", "mesh", "quantise", "solve", "display"}));
-  EXPECT_EQ(second.report["form_factors"]["cache"], "hit");
-  EXPECT_EQ(second.report["form_factors"]["key"], first.report["form_factors"]["key"]);
+  EXPECT_EQ(second.report.stages.ran(), (std::vector<std::string>{"load", "mesh", "quantise", "solve", "display"}));
+  EXPECT_EQ(second.report.form_factors.cache, CacheOutcome::hit);
+  EXPECT_EQ(second.report.form_factors.key, first.report.form_factors.key);
   EXPECT_LT(total_red(o.out), red_before);  // a darker red wall reflects less red
 }
 
@@ -149,9 +159,9 @@ TEST(Bake, AGeometryChangeRunsEverything) {
   Baker().bake(o);
   o.patch_size = 180;
   const BakeResult r = Baker().bake(o);
-  EXPECT_EQ(names(r.report["stages_ran"]),
+  EXPECT_EQ(r.report.stages.ran(),
             (std::vector<std::string>{"load", "mesh", "form_factors", "quantise", "solve", "display"}));
-  EXPECT_EQ(r.report["form_factors"]["cache"], "miss");
+  EXPECT_EQ(r.report.form_factors.cache, CacheOutcome::miss);
 }
 
 TEST(Bake, AKeptBakerChangesMaterialsOnAResidentTargetWithoutResendingFormFactors) {
@@ -161,14 +171,14 @@ TEST(Bake, AKeptBakerChangesMaterialsOnAResidentTargetWithoutResendingFormFactor
   o.mode = TargetMode::resident;
   Baker baker;
   const BakeResult first = baker.bake(o);
-  ASSERT_EQ(first.report["target"]["mode"], "resident");
+  ASSERT_EQ(first.report.target.mode, "resident");
   cornell_with_red(dir / "scene", "0.2 0.065 0.05");
   const BakeResult second = baker.bake(o);
-  EXPECT_EQ(second.report["target"]["form_factors_resent"], false);
+  EXPECT_FALSE(second.report.target.form_factors_resent);
   // The second upload sent no column, only new patches (materials).
-  EXPECT_GT(first.report["link"]["bytes_sent_by_request"].value("column", 0), 0);
-  EXPECT_EQ(second.report["link"]["bytes_sent_by_request"].value("column", 0), 0);
-  EXPECT_GT(second.report["link"]["bytes_sent_by_request"].value("patches", 0), 0);
+  EXPECT_GT(first.report.link.bytes_sent_by_request.count("column"), 0u);
+  EXPECT_EQ(second.report.link.bytes_sent_by_request.count("column"), 0u);
+  EXPECT_GT(second.report.link.bytes_sent_by_request.count("patches"), 0u);
   // And the answer is the one a fresh target, sent everything, gives.
   o.out = dir / "fresh";
   Baker().bake(o);
@@ -240,15 +250,16 @@ TEST(Bake, PatchesUnderTheBlocksAreCulledAndDark) {
   BakeOptions o = small_bake(dir / "out", dir / "cache");
   o.patch_size = 55;
   const BakeResult r = Baker().bake(o);
-  const nlohmann::json& culled = r.report["scene"]["culled"];
-  ASSERT_GT(culled["patches"].get<int>(), 0);
-  EXPECT_EQ(r.report["scene"]["patches_solved"].get<int>() + culled["patches"].get<int>(), r.report["scene"]["patches"].get<int>());
+  ASSERT_TRUE(r.report.scene.culled.has_value());
+  const CullReport& culled = *r.report.scene.culled;
+  ASSERT_GT(culled.patches, 0u);
+  EXPECT_EQ(r.report.scene.patches_solved + culled.patches, r.report.scene.patches);
   bool floor = false;
-  for (const auto& s : culled["by_surface"]) floor = floor || s["surface"].get<std::string>().find("floor") != std::string::npos;
-  EXPECT_TRUE(floor) << culled.dump();
+  for (const CulledSurfaceReport& s : culled.by_surface) floor = floor || s.name.find("floor") != std::string::npos;
+  EXPECT_TRUE(floor) << nlohmann::json(culled).dump();
   std::size_t dark = 0;
   for (const glm::dvec3& b : radiosity_of(o.out)) dark += b == glm::dvec3(0.0);
-  EXPECT_GE(dark, culled["patches"].get<std::size_t>());
+  EXPECT_GE(dark, culled.patches);
 }
 
 // The real Cortex-M3 image under QEMU bakes what the emulator board with the same memory bakes, to
@@ -262,7 +273,7 @@ TEST(Bake, OnTheQemuCortexM3ImageMatchesTheEmulatorBitForBit) {
   o.patch_size = 180;  // 92 patches: resident in the M3's 56 KiB arena
   o.target = "qemu:m3";
   const BakeResult on_qemu = Baker().bake(o);
-  EXPECT_EQ(on_qemu.report["target"]["mode"], "resident");
+  EXPECT_EQ(on_qemu.report.target.mode, "resident");
   o.out = dir / "emulator";
   o.target = "emulator";
   o.emulator_args = {"--profile", "64k"};
@@ -282,12 +293,12 @@ TEST(Bake, OnTheQemuCortexM0ImageStreamsAndMatchesTheEmulatorBitForBit) {
   o.tolerance = 1e-2;  // a few hundred shots, each a round trip at UART speed
   o.target = "qemu:microbit";
   const BakeResult on_qemu = Baker().bake(o);
-  EXPECT_EQ(on_qemu.report["target"]["mode"], "streaming");
+  EXPECT_EQ(on_qemu.report.target.mode, "streaming");
   o.out = dir / "emulator";
   o.target = "emulator";
   o.emulator_args = {"--profile", "16k"};
   const BakeResult on_emulator = Baker().bake(o);
-  EXPECT_EQ(on_emulator.report["target"]["mode"], "streaming");
+  EXPECT_EQ(on_emulator.report.target.mode, "streaming");
   EXPECT_EQ(radiosity_of(dir / "qemu"), radiosity_of(dir / "emulator"));
 }
 

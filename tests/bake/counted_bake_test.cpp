@@ -86,7 +86,8 @@ std::filesystem::path write_sphere_room(const std::filesystem::path& dir) {
 
 // The report's "instructions", checked for what every counted bake must say, or null.
 nlohmann::json checked_instructions(const BakeResult& r, const std::string& board) {
-  const nlohmann::json& report = r.report;
+  // The JSON as report.json holds it: its keys and number types are what the bench reads.
+  const nlohmann::json report = r.report.to_json();
   const nlohmann::json& solve = report["solve"];
   if (!solve.contains("instructions")) {
     ADD_FAILURE() << "a counted bake's report has no solve.instructions: " << solve.dump();
@@ -133,14 +134,14 @@ void expect_sphere_shots_cost_the_inner_loop(const char* board) {
   else ::unsetenv("TMPDIR");
   EXPECT_TRUE(std::filesystem::is_empty(tmp)) << "the counts file was left in " << tmp;
 
-  const double n = r.report["scene"]["patches_solved"].get<double>();
-  const double channels = r.report["scene"]["channels"].get<double>();
+  const double n = static_cast<double>(r.report.scene.patches_solved);
+  const double channels = r.report.scene.channels;
   ASSERT_EQ(n, 80);
   ASSERT_EQ(channels, 3);
   // The premise: only the diagonal is zero, one factor in N.
-  EXPECT_DOUBLE_EQ(r.report["form_factors"]["quantisation"]["zero_fraction"].get<double>(), 1 / n);
-  EXPECT_EQ(r.report["solve"]["saturations"], 0);
-  EXPECT_EQ(r.report["solve"]["shots"], 100);
+  EXPECT_DOUBLE_EQ(r.report.quantisation.zero_fraction, 1 / n);
+  EXPECT_EQ(r.report.solve.saturations, 0u);
+  EXPECT_EQ(r.report.solve.shots, 100u);
   const nlohmann::json counted = checked_instructions(r, board);
   ASSERT_FALSE(counted.is_null());
   const ShotCost cost = kShotCost.at(board);
@@ -179,15 +180,15 @@ TEST(CountedBake, TheCornellBoxCountedSolvesAsUncountedWithinTheInnerLoopsBounds
   o.target = "qemu:m3";
   Baker baker;
   const BakeResult uncounted = baker.bake(o);
-  EXPECT_FALSE(uncounted.report["solve"].contains("instructions"));
+  EXPECT_FALSE(uncounted.report.solve.instructions.has_value());
   const std::vector<glm::dvec3> uncounted_radiosity = radiosity_of(o.out);
 
   o.count_instructions = true;
   const BakeResult counted = baker.bake(o);
-  const auto& ran = counted.report["stages_ran"];
+  const std::vector<std::string> ran = counted.report.stages.ran();
   EXPECT_NE(std::find(ran.begin(), ran.end(), "solve"), ran.end()) << "a counted bake reused an uncounted solve";
   EXPECT_EQ(radiosity_of(o.out), uncounted_radiosity);
-  EXPECT_EQ(counted.report["solve"]["shots"], uncounted.report["solve"]["shots"]);
+  EXPECT_EQ(counted.report.solve.shots, uncounted.report.solve.shots);
   const nlohmann::json n = checked_instructions(counted, "m3");
   ASSERT_FALSE(n.is_null());
 
@@ -195,7 +196,7 @@ TEST(CountedBake, TheCornellBoxCountedSolvesAsUncountedWithinTheInnerLoopsBounds
   // carry sum times area and the power, no best choice: 68 instructions, hand-counted as
   // docs/firmware-benchmarks.md counts the ideal path, on the same build of solver_shoot (0x510
   // bytes): 1b1a–1b22, 1d9a–1dc6, 1dce–1e22, 1e32–1e44, 1e5e–1e6a. The dearest is the ideal path.
-  const double receivers = counted.report["scene"]["patches_solved"].get<double>();
+  const double receivers = static_cast<double>(counted.report.scene.patches_solved);
   ASSERT_EQ(receivers, 82);
   const ShotCost cost = kShotCost.at("m3");
   const double median = n["per_shot_median"].get<double>();
@@ -208,7 +209,7 @@ TEST(CountedBake, TheCornellBoxCountedSolvesAsUncountedWithinTheInnerLoopsBounds
   // again, and says nothing of instructions.
   o.count_instructions = false;
   const BakeResult again = baker.bake(o);
-  EXPECT_FALSE(again.report["solve"].contains("instructions"));
+  EXPECT_FALSE(again.report.solve.instructions.has_value());
   EXPECT_EQ(radiosity_of(o.out), uncounted_radiosity);
 }
 

@@ -63,13 +63,13 @@ TEST(FormFactorStage, ReportsUnderReportJsonsKeys) {
   FormFactorStageOptions o = raycast({});
   o.use_cache = false;
   const FormFactorStageResult r = run_form_factor_stage(box.mesh, box.ff_scene, o);
-  const nlohmann::json ff = form_factor_report(r, o.method).to_json();
+  const nlohmann::json ff = form_factor_report(r, o.method);
   for (const char* key : {"method", "parameters", "key", "cache", "rays", "pairs", "row_sum", "max_reciprocity_error", "zero_fraction"})
     EXPECT_TRUE(ff.contains(key)) << key;
   EXPECT_EQ(ff.size(), 9u);
   EXPECT_EQ(ff["cache"], "off");
   EXPECT_EQ(ff["key"].get<std::string>().size(), 16u);
-  const nlohmann::json culled = cull_report(*r.cull, box.loaded.scene).to_json();
+  const nlohmann::json culled = cull_report(*r.cull, box.loaded.scene);
   for (const char* key : {"patches", "area", "reason", "by_surface", "column_flux"}) EXPECT_TRUE(culled.contains(key)) << key;
   EXPECT_EQ(culled.size(), 5u);
 }
