@@ -36,8 +36,11 @@ std::vector<glm::dvec3> solve_afresh(const MeshedBake& b, std::unique_ptr<Reside
     return [&o, stage](double f) { if (o.progress) o.progress(stage, f); };
   };
   const scene::PatchMesh& mesh = b.meshed.mesh;
-  const FormFactorStageResult ff = run_form_factor_stage(
-      mesh, b.meshed.form_factor_scene, {b.settings.form_factors, o.use_cache, o.cache_dir, true, progress("form factors")});
+  const FormFactorStageResult ff = run_form_factor_stage(mesh, b.meshed.form_factor_scene,
+                                                         {.method = b.settings.form_factors,
+                                                          .use_cache = o.use_cache,
+                                                          .cache_dir = o.cache_dir,
+                                                          .progress = progress("form factors")});
   if (!ff.not_cached.empty()) warnings.push_back("form factors not cached: " + ff.not_cached);
   const bool hit = ff.cache == CacheOutcome::hit;
   report.stages.add("form_factors", !hit, ff.seconds, hit ? "from the form-factor cache" : "");
@@ -49,16 +52,25 @@ std::vector<glm::dvec3> solve_afresh(const MeshedBake& b, std::unique_ptr<Reside
   if (solved.empty()) throw std::invalid_argument(o.scene.string() + ": no patch sees another: nothing to solve");
 
   auto start = Clock::now();
-  QuantiseStageResult q =
-      run_quantise_stage({b.scene, mesh, ff.matrix, solved, b.settings.form_factor_bits, ff.method_key, ff.stats});
+  QuantiseStageResult q = run_quantise_stage({.scene = b.scene,
+                                              .mesh = mesh,
+                                              .form_factors = ff.matrix,
+                                              .solved = solved,
+                                              .form_factor_bits = b.settings.form_factor_bits,
+                                              .method_key = ff.method_key,
+                                              .stats = ff.stats});
   report.quantisation = q.report;
   report.stages.add("quantise", true, seconds_since(start));
 
   start = Clock::now();
-  const TargetChoice target{o.target, o.emulator_args, o.count_instructions};
   const SolveStageResult s = run_solve_stage(resident,
-                                             {target, target_identity(o), o.mode, b.geometry_key, b.settings.tolerance,
-                                              b.settings.max_shots, progress("solve")},
+                                             {.target = {o.target, o.emulator_args, o.count_instructions},
+                                              .identity = target_identity(o),
+                                              .mode = o.mode,
+                                              .geometry_key = b.geometry_key,
+                                              .tolerance = b.settings.tolerance,
+                                              .max_shots = b.settings.max_shots,
+                                              .progress = progress("solve")},
                                              std::move(q.quantised));
   report.target = s.target;
   report.solve = s.solve;

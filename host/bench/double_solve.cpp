@@ -35,8 +35,11 @@ DoubleSolve solve_in_double(const std::filesystem::path& scene_path, const Doubl
 
   // The bake's form-factor stage, without its cache (the bench times every point's form factors,
   // as its bakes run with the cache off) and without the cull (this solve takes every patch).
-  const bake::FormFactorStageResult ff =
-      bake::run_form_factor_stage(mesh, ff_scene, {spec.form_factors, false, {}, false, {}});
+  bake::FormFactorStageOptions ff_options;
+  ff_options.method = spec.form_factors;
+  ff_options.use_cache = false;
+  ff_options.cull = false;
+  const bake::FormFactorStageResult ff = bake::run_form_factor_stage(mesh, ff_scene, ff_options);
   const FormFactorMatrix& f = ff.matrix;
   out.seconds.form_factors = ff.run.seconds;
 

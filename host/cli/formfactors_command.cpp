@@ -79,7 +79,11 @@ int run_formfactors(const FormFactorsOptions& o) {
 
   Progress progress("form factors", o.quiet || o.json);
   const bake::FormFactorStageResult ff = bake::run_form_factor_stage(
-      mesh, s, {o.method, !o.no_cache, o.cache_dir, true, [&](double done) { progress.update(done); }});
+      mesh, s,
+      {.method = o.method,
+       .use_cache = !o.no_cache,
+       .cache_dir = o.cache_dir,
+       .progress = [&](double done) { progress.update(done); }});
   progress.done();
   if (!ff.not_cached.empty()) std::fprintf(stderr, "radbake formfactors: warning: not cached: %s\n", ff.not_cached.c_str());
   const FormFactorMatrix& f = ff.matrix;
