@@ -2,18 +2,13 @@
 
 #include <fstream>
 
+#include "bake/hex_text.h"
 #include "io/atomic_file.h"
 
 namespace radbake::bake {
 namespace {
 
 constexpr int kStateVersion = 1;
-
-std::string hex(std::uint64_t v) {
-  char text[17];
-  std::snprintf(text, sizeof text, "%016llx", static_cast<unsigned long long>(v));
-  return text;
-}
 
 }  // namespace
 
@@ -38,7 +33,7 @@ std::optional<BakeState> read_bake_state(const std::filesystem::path& dir) {
 
 void write_bake_state(const std::filesystem::path& dir, const BakeState& s) {
   std::filesystem::create_directories(dir / ".radbake");
-  nlohmann::json j{{"version", kStateVersion}, {"geometry_key", hex(s.geometry_key)}, {"solve_key", hex(s.solve_key)},
+  nlohmann::json j{{"version", kStateVersion}, {"geometry_key", hex16(s.geometry_key)}, {"solve_key", hex16(s.solve_key)},
                    {"report", s.report}};
   nlohmann::json& b = j["radiosity"] = nlohmann::json::array();
   for (const glm::dvec3& v : s.radiosity) b.push_back({v.x, v.y, v.z});

@@ -1,4 +1,5 @@
-// 16 lower-case hex digits: how the report writes the form-factor key and (its last 8) build ids.
+// 16 lower-case hex digits: how report.json writes the form-factor key and (its last 8) build ids,
+// and the folder state its keys.
 #pragma once
 
 #include <cstdint>
