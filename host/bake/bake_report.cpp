@@ -1,0 +1,31 @@
+#include "bake/bake_report.h"
+
+namespace radbake::bake {
+
+bool BakeReport::reuse_solve_of(const nlohmann::json& previous) {
+  try {
+    const nlohmann::json& ff = previous.at("form_factors");
+    ff.get_to(form_factors);
+    ff.at("quantisation").get_to(quantisation);
+    previous.at("target").get_to(target);
+    previous.at("solve").get_to(solve);
+    previous.at("link").get_to(link);
+    scene.patches_solved = previous.at("scene").value("patches_solved", scene.patches);
+  } catch (const nlohmann::json::exception&) {
+    return false;
+  }
+  stages.add("form_factors", false, 0, "reused: same geometry and method as the last bake in this folder");
+  stages.add("quantise", false, 0, "reused with the solve");
+  stages.add("solve", false, 0, "reused: same materials, bits, tolerance and target as the last bake");
+  return true;
+}
+
+nlohmann::json BakeReport::to_json() const {
+  nlohmann::json j{{"scene", scene},     {"quality", quality}, {"form_factors", form_factors}, {"target", target},
+                   {"solve", solve},     {"link", link},       {"display", display}};
+  j["form_factors"]["quantisation"] = quantisation;
+  j.update(stages.to_json());
+  return j;
+}
+
+}  // namespace radbake::bake
