@@ -18,7 +18,7 @@ function(radbake_firmware_image target)
   cmake_parse_arguments(PARSE_ARGV 1 IMG "" "LINKER_SCRIPT;STACK_BYTES;COMMON_DIR" "SOURCES;INDIRECT_TARGETS")
   add_executable(${target} ${IMG_SOURCES})
   set_target_properties(${target} PROPERTIES SUFFIX ".elf")
-  target_link_libraries(${target} PRIVATE radbake_session)
+  target_link_libraries(${target} PRIVATE radbake_board_loop)  # and through it the session
   target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${IMG_COMMON_DIR})
   radbake_warnings(${target})
   radbake_firmware_flags(${target})

@@ -14,6 +14,13 @@ target_link_libraries(radbake_session PUBLIC radbake_solver radbake_protocol)
 radbake_warnings(radbake_session)
 radbake_firmware_flags(radbake_session)
 
+# What every board's main shares around the session (board/board_loop.h: the session's identity,
+# the main loop over a port the board gives): header-only, so it compiles in the board's own
+# sources with the board's flags; a board links it.
+add_library(radbake_board_loop INTERFACE)
+add_library(radbake::board_loop ALIAS radbake_board_loop)
+target_link_libraries(radbake_board_loop INTERFACE radbake_session)
+
 # No floating point in the firmware (solver, session, protocol): on an x86 host, -mgeneral-regs-only turns any float or
 # double operation into a compile error, so building this object library is the check.
 if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64|i.86")

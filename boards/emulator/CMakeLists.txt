@@ -11,7 +11,7 @@ target_link_libraries(radbake_emulator_usb PUBLIC radbake_usb radbake_session PR
 radbake_warnings(radbake_emulator_usb)
 
 add_executable(radbake-emulator main.cpp)
-target_link_libraries(radbake-emulator PRIVATE radbake_emulator_usb radbake_session util)
+target_link_libraries(radbake-emulator PRIVATE radbake_emulator_usb radbake_board_loop util)
 target_include_directories(radbake-emulator PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 include(RadbakeBuildId)
 radbake_build_id(radbake-emulator)

@@ -26,6 +26,7 @@
 #include <string>
 
 #include "board.h"
+#include "board/board_loop.h"
 #include "session/session.h"
 #include "usb/descriptors.h"
 #include "usb/usbd.h"
@@ -139,12 +140,35 @@ Link open_link(const std::string& spec) {
   usage(("unknown link " + spec).c_str());
 }
 
+// A byte stream (stdin, a pseudo-terminal, a TCP connection) as the loop's port. The host hanging
+// up ends the board: nothing is left to serve.
+struct StreamPort {
+  static constexpr size_t kReadBytes = 4096;
+  int in;
+
+  size_t read(fw::Session&, uint8_t* bytes, size_t capacity) {
+    if (!wait_readable(0)) return 0;
+    const ssize_t n = ::read(in, bytes, capacity);
+    if (n == 0 || (n < 0 && errno != EINTR && errno != EAGAIN)) std::exit(0);  // the host hung up
+    return n > 0 ? static_cast<size_t>(n) : 0;
+  }
+  void wait(fw::Session&) { wait_readable(1000); }
+  // Eight shots a turn: the host program's turns cost system calls a board's do not.
+  void shot(fw::Session& session) { fw::session_poll(session, 8); }
+
+  bool wait_readable(int timeout_ms) const {
+    pollfd p{in, POLLIN, 0};
+    const int ready = ::poll(&p, 1, timeout_ms);
+    if (ready < 0 && errno != EINTR) std::exit(1);
+    return ready > 0;
+  }
+};
+
 uint32_t boot_session(uint32_t requested) {
   if (requested != 0) return requested;
   timespec now{};
   ::clock_gettime(CLOCK_REALTIME, &now);
-  const uint32_t mixed = static_cast<uint32_t>(now.tv_nsec) * 2654435761u ^ static_cast<uint32_t>(::getpid()) << 16;
-  return mixed == 0 ? 1 : mixed;  // 0 means "no session yet" on the wire
+  return fw::session_id_from(static_cast<uint32_t>(now.tv_nsec) * 2654435761u ^ static_cast<uint32_t>(::getpid()) << 16);
 }
 
 // The serial number: the board's "unique id" is "RBEM" and its port, so an emulator started again
@@ -154,7 +178,10 @@ emulator::UsbLink g_usb_link;
 
 // The session behind the USB stack, the stack behind usb-redir: the loop a USB board runs, with
 // usb_link_turn standing in for the controller's interrupt. The peer hanging up is the device
-// unplugged: like the other links, the board then exits.
+// unplugged: like the other links, the board then exits. Not the boards' loop
+// (firmware/board/board_loop.h): a turn here moves everything the peer sent through the stack,
+// in several rounds since the stack's queue is smaller than a frame, and then shoots whether or
+// not bytes came (usb_link_turn's contract, which tests/usbredir holds it to).
 int serve_usbredir(const Options& options, int port) {
   const int connection = accept_one(port, "usbredir");
   sockaddr_in address{};
@@ -169,9 +196,8 @@ int serve_usbredir(const Options& options, int port) {
   fw::usb::usbd_init(usb);
 
   // usb_bulk until the host speaks on the HID interface: usb_link switches the session's link.
-  const fw::SessionIdentity identity{emulator::kTargetName, fw::kFirmwareMajor, fw::kFirmwareMinor,
-                                     fw::kFirmwarePatch, RADBAKE_BUILD_ID, protocol::LinkKind::usb_bulk,
-                                     boot_session(options.session)};
+  const fw::SessionIdentity identity = fw::board_session_identity(
+      emulator::kTargetName, RADBAKE_BUILD_ID, protocol::LinkKind::usb_bulk, boot_session(options.session));
   const fw::SessionMemory memory = g_memory.memory(options.profile.arena_bytes, options.profile.max_payload);
   fw::session_init(g_session, identity, memory, emulator::usb_link_writer(g_usb_link));
   for (;;) {
@@ -192,25 +218,12 @@ int main(int argc, char** argv) {
   if (options.link.rfind("usbredir:", 0) == 0) return serve_usbredir(options, std::atoi(options.link.c_str() + 9));
   Link link = open_link(options.link);
 
-  const fw::SessionIdentity identity{emulator::kTargetName, fw::kFirmwareMajor, fw::kFirmwareMinor,
-                                     fw::kFirmwarePatch, RADBAKE_BUILD_ID,
-                                     options.link == "pty" ? protocol::LinkKind::uart : protocol::LinkKind::byte_stream,
-                                     boot_session(options.session)};
+  const fw::SessionIdentity identity = fw::board_session_identity(
+      emulator::kTargetName, RADBAKE_BUILD_ID,
+      options.link == "pty" ? protocol::LinkKind::uart : protocol::LinkKind::byte_stream, boot_session(options.session));
   const fw::SessionMemory memory = g_memory.memory(options.profile.arena_bytes, options.profile.max_payload);
   fw::session_init(g_session, identity, memory, fw::LinkWriter{&link, write_all});
 
-  uint8_t bytes[4096];
-  for (;;) {
-    const bool busy = g_session.state == protocol::TargetState::solving;
-    pollfd p{link.in, POLLIN, 0};
-    const int ready = ::poll(&p, 1, busy ? 0 : 1000);
-    if (ready < 0 && errno != EINTR) return 1;
-    if (ready > 0) {
-      const ssize_t n = ::read(link.in, bytes, sizeof bytes);
-      if (n == 0 || (n < 0 && errno != EINTR && errno != EAGAIN)) return 0;  // the host hung up
-      if (n > 0) fw::session_receive(g_session, bytes, static_cast<size_t>(n));
-    } else if (busy) {
-      fw::session_poll(g_session, 8);
-    }
-  }
+  StreamPort port{link.in};
+  fw::board_loop_run(g_session, port);
 }

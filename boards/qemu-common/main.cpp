@@ -1,7 +1,6 @@
-// The main loop of every QEMU board: the firmware's session (firmware/session) over the board's
-// UART, in static memory sized by the board's description (board.h). Received bytes are handled
-// first, since the host waits on each answer; a running solve takes one shot per turn otherwise;
-// with nothing to do the board waits on its UART.
+// The main of every QEMU board: the firmware's session (firmware/session) over the board's UART,
+// in static memory sized by the board's description (board.h), run by the boards' one loop
+// (firmware/board/board_loop.h) with the UART as its port.
 //
 // When the launcher asks (boot parameters), the loop also times each shot (one session_poll) with
 // SysTick and prints the ticks of every shot over semihosting, and a summary when a solve ends:
@@ -13,6 +12,7 @@
 #include <stdint.h>
 
 #include "board.h"
+#include "board/board_loop.h"
 #include "board_link.h"
 #include "boot_parameters.h"
 #include "instruction_counter.h"
@@ -31,13 +31,6 @@ extern "C" void radbake_board_link_write(void*, const uint8_t* bytes, size_t len
   board::link_write(bytes, length);
 }
 
-// A launcher writes a fresh random nonce every boot; without one (a debugger's plain load) every
-// boot looks alike, which the protocol tolerates but cannot then detect as a reset.
-uint32_t boot_session() {
-  const uint32_t nonce = board::g_boot_parameters.nonce;
-  return nonce != 0 ? nonce : 1u;
-}
-
 struct Counts {
   uint32_t shots_at_start = 0;
   uint32_t poll_ticks = 0;
@@ -45,7 +38,7 @@ struct Counts {
 
 // A million instructions: as long as fits the 24-bit counter at 2^8 ns per instruction on the
 // fastest clock here (50 MHz: 12.8 million ticks), so the ratio is known to about 10^-6.
-// Ticks of a window with nothing in it, timed as the loop below times a shot (the same two calls
+// Ticks of a window with nothing in it, timed as the port below times a shot (the same two calls
 // to another file's counter_now): what the host takes off each shot for the counter reads.
 uint32_t empty_window_ticks() {
   const uint32_t start = board::counter_now();
@@ -71,16 +64,50 @@ void report_shot(uint32_t ticks) {
   board::semihosting_write(line);
 }
 
-void report_counts(const Counts& counts) {
+void report_counts(const fw::Session& session, const Counts& counts) {
   char line[128];
-  char* end = board::append_hex_field(line, "radbake-counts patches", g_session.patch_count);
-  end = board::append_hex_field(end, "channels", g_session.channel_count);
-  end = board::append_hex_field(end, "streaming", g_session.mode == protocol::SolveMode::streaming ? 1u : 0u);
-  end = board::append_hex_field(end, "shots", g_session.solver.report.shots - counts.shots_at_start);
+  char* end = board::append_hex_field(line, "radbake-counts patches", session.patch_count);
+  end = board::append_hex_field(end, "channels", session.channel_count);
+  end = board::append_hex_field(end, "streaming", session.mode == protocol::SolveMode::streaming ? 1u : 0u);
+  end = board::append_hex_field(end, "shots", session.solver.report.shots - counts.shots_at_start);
   end = board::append_hex_field(end, "ticks", counts.poll_ticks);
   end[0] = '\n', end[1] = '\0';
   board::semihosting_write(line);
 }
+
+// The UART as the loop's port, and the instruction counter around each shot.
+struct UartPort {
+  static constexpr size_t kReadBytes = 32;
+  bool counting;
+  Counts counts;
+  protocol::TargetState previous;
+
+  size_t read(fw::Session&, uint8_t* bytes, size_t capacity) {
+    size_t n = 0;
+    while (n < capacity && board::link_read(&bytes[n])) ++n;
+    return n;
+  }
+  void wait(fw::Session&) { board::link_wait(); }
+  // The timed window is exactly one session_poll and its call.
+  void shot(fw::Session& session) {
+    const uint32_t start = board::counter_now();
+    fw::session_poll(session, 1);
+    const uint32_t ticks = board::counter_elapsed(start, board::counter_now());
+    counts.poll_ticks += ticks;
+    if (counting) report_shot(ticks);
+  }
+  // A solve starts when SOLVE is answered and ends in a shot (or in SOLVE itself).
+  void turn_done(fw::Session& session) {
+    const protocol::TargetState state = session.state;
+    if (state != previous && counting) {
+      if (previous != protocol::TargetState::solving && previous != protocol::TargetState::need_column &&
+          (state == protocol::TargetState::solving || state == protocol::TargetState::need_column))
+        counts = Counts{session.solver.report.shots, 0};
+      if (state == protocol::TargetState::done) report_counts(session, counts);
+    }
+    previous = state;
+  }
+};
 
 }  // namespace
 
@@ -90,37 +117,12 @@ extern "C" [[noreturn]] void radbake_board_main() {
   const bool counting = board::g_boot_parameters.report_counts == 1;
   if (counting) report_calibration();
 
-  const fw::SessionIdentity identity{board::kTargetName, fw::kFirmwareMajor, fw::kFirmwareMinor,
-                                     fw::kFirmwarePatch, RADBAKE_BUILD_ID, protocol::LinkKind::uart,
-                                     boot_session()};
-  const fw::SessionMemory memory = g_memory.memory();
-  fw::session_init(g_session, identity, memory, fw::LinkWriter{nullptr, radbake_board_link_write});
+  // A launcher writes a fresh random nonce every boot; without one (a debugger's plain load) every
+  // boot looks alike, which the protocol tolerates but cannot then detect as a reset.
+  const fw::SessionIdentity identity = fw::board_session_identity(
+      board::kTargetName, RADBAKE_BUILD_ID, protocol::LinkKind::uart, fw::session_id_from(board::g_boot_parameters.nonce));
+  fw::session_init(g_session, identity, g_memory.memory(), fw::LinkWriter{nullptr, radbake_board_link_write});
 
-  Counts counts;
-  protocol::TargetState previous = g_session.state;
-  for (;;) {
-    uint8_t bytes[32];
-    size_t n = 0;
-    while (n < sizeof bytes && board::link_read(&bytes[n])) ++n;
-    if (n > 0) {
-      fw::session_receive(g_session, bytes, n);
-    } else if (g_session.state == protocol::TargetState::solving) {
-      const uint32_t start = board::counter_now();
-      fw::session_poll(g_session, 1);
-      const uint32_t ticks = board::counter_elapsed(start, board::counter_now());
-      counts.poll_ticks += ticks;
-      if (counting) report_shot(ticks);
-    } else {
-      board::link_wait();
-    }
-    // A solve starts when SOLVE is answered and ends in a shot (or in SOLVE itself).
-    const protocol::TargetState state = g_session.state;
-    if (state != previous && counting) {
-      if (previous != protocol::TargetState::solving && previous != protocol::TargetState::need_column &&
-          (state == protocol::TargetState::solving || state == protocol::TargetState::need_column))
-        counts = Counts{g_session.solver.report.shots, 0};
-      if (state == protocol::TargetState::done) report_counts(counts);
-    }
-    previous = state;
-  }
+  UartPort port{counting, Counts{}, g_session.state};
+  fw::board_loop_run(g_session, port);
 }

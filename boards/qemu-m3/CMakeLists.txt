@@ -1,7 +1,4 @@
 # The Cortex-M3 image for qemu-system-arm -M lm3s6965evb (see board.h).
-if(NOT RADBAKE_ARM_CPU STREQUAL "cortex-m3")
-  message(FATAL_ERROR "boards/qemu-m3 is a Cortex-M3; configure it with its preset (RADBAKE_ARM_CPU=cortex-m3)")
-endif()
 # STACK_BYTES: the linker script's __stack_bytes, which the stack bound checks against.
 file(STRINGS memory.ld _stack REGEX "^__stack_bytes = [0-9]+;")
 string(REGEX REPLACE "[^0-9]" "" _stack "${_stack}")

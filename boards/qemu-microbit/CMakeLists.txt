@@ -1,7 +1,4 @@
 # The Cortex-M0 image for qemu-system-arm -M microbit (see board.h).
-if(NOT RADBAKE_ARM_CPU STREQUAL "cortex-m0")
-  message(FATAL_ERROR "boards/qemu-microbit is a Cortex-M0; configure it with its preset (RADBAKE_ARM_CPU=cortex-m0)")
-endif()
 # STACK_BYTES: the linker script's __stack_bytes, which the stack bound checks against.
 file(STRINGS memory.ld _stack REGEX "^__stack_bytes = [0-9]+;")
 string(REGEX REPLACE "[^0-9]" "" _stack "${_stack}")

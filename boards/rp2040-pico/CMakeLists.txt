@@ -1,10 +1,6 @@
 # The Raspberry Pi Pico image (see board.h): an ELF with the image checks of every board, the
 # flash image as radbake-rp2040-pico.bin and radbake-rp2040-pico.uf2 for the boot ROM's
 # drag-and-drop flashing, and the UF2 read back and checked (also a CTest, with broken copies).
-if(NOT RADBAKE_ARM_CPU STREQUAL "cortex-m0plus")
-  message(FATAL_ERROR "boards/rp2040-pico is a Cortex-M0+; configure it with its preset "
-                      "(RADBAKE_ARM_CPU=cortex-m0plus)")
-endif()
 enable_language(ASM)
 # The scripts import each other: python -B, so they leave no __pycache__ in the source tree.
 set(_scripts ${PROJECT_SOURCE_DIR}/cmake)
@@ -30,13 +26,14 @@ file(STRINGS memory.ld _stack REGEX "^__stack_bytes = [0-9]+;")
 string(REGEX REPLACE "[^0-9]" "" _stack "${_stack}")
 set(_image radbake-rp2040-pico)
 radbake_firmware_image(${_image}
-  SOURCES main.cpp clocks.cpp flash_unique_id.cpp usb_dcd.cpp ${RADBAKE_QEMU_COMMON_DIR}/startup.cpp
+  SOURCES main.cpp clocks.cpp flash_unique_id.cpp ${RADBAKE_QEMU_COMMON_DIR}/startup.cpp
           $<TARGET_OBJECTS:rp2040_boot2_block>
   LINKER_SCRIPT ${CMAKE_CURRENT_SOURCE_DIR}/memory.ld
   COMMON_DIR ${RADBAKE_QEMU_COMMON_DIR}
   STACK_BYTES ${_stack}
   INDIRECT_TARGETS radbake_board_link_write)
-target_link_libraries(${_image} PRIVATE radbake_usb)
+# The USB stack and the chip's controller driver for it.
+target_link_libraries(${_image} PRIVATE radbake_usb radbake_usb_dcd_rp2040)
 
 set(_bin ${CMAKE_CURRENT_BINARY_DIR}/${_image}.bin)
 set(_uf2 ${CMAKE_CURRENT_BINARY_DIR}/${_image}.uf2)

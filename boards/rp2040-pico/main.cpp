@@ -1,8 +1,7 @@
-// The Pico's main loop: the USB stack (firmware/usb) and the firmware's session
-// (firmware/session) in one context, polled. Each turn delivers the controller's events, then
-// feeds the session what arrived on the vendor interface or the HID interface; a running solve
-// takes one shot per turn otherwise; with nothing to do the core sleeps until the controller
-// raises an event.
+// The Pico's main: the USB stack (firmware/usb) and the firmware's session (firmware/session) in
+// one context, polled, run by the boards' one loop (firmware/board/board_loop.h). Its port's read
+// delivers the controller's events, then takes what arrived on the vendor interface or else the
+// HID interface; with nothing to do the core sleeps until the controller raises an event.
 //
 // A host talks over one interface at a time (`--target usb` or `--target hid`), and the session
 // answers on the one it last heard from. HELLO names the link, so when the host moves to the
@@ -12,6 +11,8 @@
 #include <stdint.h>
 
 #include "board.h"
+#include "board/board_loop.h"
+#include "dcd_rp2040.h"
 #include "pico_board.h"
 #include "session/session.h"
 #include "usb/hid_class.h"
@@ -40,25 +41,38 @@ extern "C" void radbake_board_link_write(void*, const uint8_t* bytes, size_t len
     fw::usb::vendor_write(bytes, length);
 }
 
+// Each session (the first, and one for every change of interface) takes the next id.
 void start_session(protocol::LinkKind link) {
   g_link = link;
-  ++g_session_id;
-  const fw::SessionIdentity identity{board::kTargetName, fw::kFirmwareMajor, fw::kFirmwareMinor,
-                                     fw::kFirmwarePatch, RADBAKE_BUILD_ID, link, g_session_id};
-  const fw::SessionMemory memory = g_memory.memory();
-  fw::session_init(g_session, identity, memory, fw::LinkWriter{nullptr, radbake_board_link_write});
+  g_session_id = fw::session_id_from(g_session_id + 1);
+  fw::session_init(g_session, fw::board_session_identity(board::kTargetName, RADBAKE_BUILD_ID, link, g_session_id),
+                   g_memory.memory(), fw::LinkWriter{nullptr, radbake_board_link_write});
 }
 
-// Bytes that arrived on `link`, to the session (restarted first if the host changed interface).
-void deliver(protocol::LinkKind link, const uint8_t* bytes, size_t n) {
-  if (link != g_link) start_session(link);
-  fw::session_receive(g_session, bytes, n);
-}
+// The two interfaces as the loop's port.
+struct UsbPort {
+  static constexpr size_t kReadBytes = 64;
+
+  // Bytes that arrived on the vendor interface, else on the HID interface; the session restarts
+  // first if the host changed interface.
+  size_t read(fw::Session&, uint8_t* bytes, size_t capacity) {
+    fw::usb::rp2040::dcd_poll();
+    size_t n = fw::usb::vendor_read(bytes, capacity);
+    if (n > 0) {
+      if (g_link != protocol::LinkKind::usb_bulk) start_session(protocol::LinkKind::usb_bulk);
+      return n;
+    }
+    n = fw::usb::hid_read(bytes, capacity);
+    if (n > 0 && g_link != protocol::LinkKind::usb_hid) start_session(protocol::LinkKind::usb_hid);
+    return n;
+  }
+  void wait(fw::Session&) { fw::usb::rp2040::dcd_wait(); }
+};
 
 }  // namespace
 
 extern "C" [[noreturn]] void radbake_board_main() {
-  asm volatile("cpsid i" ::: "memory");  // polled: interrupts only wake the core (usb_wait)
+  asm volatile("cpsid i" ::: "memory");  // polled: interrupts only wake the core (dcd_wait)
   board::clocks_init();
   board::read_flash_unique_id(g_unique_id);
   g_session_id = board::random_word();
@@ -66,21 +80,6 @@ extern "C" [[noreturn]] void radbake_board_main() {
 
   fw::usb::usbd_init(kUsbIdentity);
 
-  for (;;) {
-    board::usb_poll();
-    uint8_t bytes[64];
-    size_t n = fw::usb::vendor_read(bytes, sizeof bytes);
-    if (n > 0) {
-      deliver(protocol::LinkKind::usb_bulk, bytes, n);
-      continue;
-    }
-    n = fw::usb::hid_read(bytes, sizeof bytes);
-    if (n > 0) {
-      deliver(protocol::LinkKind::usb_hid, bytes, n);
-    } else if (g_session.state == protocol::TargetState::solving) {
-      fw::session_poll(g_session, 1);
-    } else {
-      board::usb_wait();
-    }
-  }
+  UsbPort port;
+  fw::board_loop_run(g_session, port);
 }

@@ -1,5 +1,6 @@
-// What the Pico's drivers give its main loop (main.cpp): bring-up, the board's identity and the
-// USB controller's event pump. The constants that describe the board are in board.h.
+// What the Pico's drivers give its main (main.cpp): bring-up and the board's identity. The USB
+// controller's driver is the chip's (firmware/usb/portable/raspberrypi/rp2040); the constants that
+// describe the board are in board.h.
 #pragma once
 
 #include <stdint.h>
@@ -17,12 +18,5 @@ void read_flash_unique_id(uint8_t (&id)[kUniqueIdBytes]);
 
 // 32 bits from the ring oscillator's random bit: a session id that differs on every boot.
 uint32_t random_word();
-
-// Delivers every event the USB controller has raised to the stack (usbd_event); returns at once
-// when there is none. The main loop calls it each turn: the stack runs in one context, this one.
-void usb_poll();
-
-// Sleeps until the USB controller raises an event (its interrupt pending, never taken).
-void usb_wait();
 
 }  // namespace radbake::board

@@ -1,5 +1,6 @@
-// The RP2040 registers this board uses (RP2040 datasheet, chapter 2 for the system blocks,
-// 4.1 for USB), as block bases and offsets. Every APB/AHB block also has atomic aliases: +0x2000
+// The RP2040 registers this board uses (RP2040 datasheet, chapter 2 for the system blocks; the USB
+// controller's are its driver's, firmware/usb/portable/raspberrypi/rp2040/rp2040_usb.h), as block
+// bases and offsets. Every APB/AHB block also has atomic aliases: +0x2000
 // sets the written bits, +0x3000 clears them (datasheet 2.1.2), so a read-modify-write is never needed.
 #pragma once
 
@@ -48,31 +49,5 @@ inline constexpr uint32_t kSsiCtrlr0 = 0x00, kSsiSsienr = 0x08, kSsiSer = 0x10, 
 inline constexpr uint32_t kSsiCtrlr0Dfs8 = 7u << 16;  // 8-bit frames, TMOD 0: transmit and receive
 inline constexpr uint32_t kQspiSsCtrl = 0x40018000u + 0x0C;
 inline constexpr uint32_t kOutOverShift = 8, kOutOverNormal = 0, kOutOverLow = 2, kOutOverHigh = 3;
-
-// The USB controller (4.1): registers and its 4 KiB dual-port RAM.
-inline constexpr uint32_t kUsbRegs = 0x50110000u, kUsbDpram = 0x50100000u, kUsbDpramBytes = 4096;
-inline constexpr uint32_t kUsbAddrEndp = 0x00, kUsbMainCtrl = 0x40, kUsbSieCtrl = 0x4C, kUsbSieStatus = 0x50,
-                          kUsbBuffStatus = 0x58, kUsbEpStallArm = 0x68, kUsbMuxing = 0x74, kUsbPwr = 0x78,
-                          kUsbInte = 0x90, kUsbInts = 0x98;
-inline constexpr uint32_t kMainCtrlControllerEn = 1u << 0;
-inline constexpr uint32_t kSieCtrlPullupEn = 1u << 16, kSieCtrlEp0Int1Buf = 1u << 29;
-inline constexpr uint32_t kSieStatusSetupRec = 1u << 17, kSieStatusBusReset = 1u << 19;
-inline constexpr uint32_t kMuxingToPhy = 1u << 0, kMuxingSoftCon = 1u << 3;
-inline constexpr uint32_t kPwrVbusDetect = 1u << 2, kPwrVbusDetectOverrideEn = 1u << 3;
-inline constexpr uint32_t kIntBuffStatus = 1u << 4, kIntBusReset = 1u << 12, kIntSetupReq = 1u << 16;
-inline constexpr uint32_t kUsbIrq = 5;
-
-// DPRAM layout (datasheet 4.1, device mode): the SETUP packet at 0; endpoint control words for
-// EP1..15 (IN, OUT) from 0x08; buffer control words for EP0..15 (IN, OUT) from 0x80; EP0's
-// buffer at 0x100 (0x140, its second, unused single-buffered); from 0x180 the data endpoints'
-// buffers, 64-byte aligned.
-inline constexpr uint32_t kDpramSetup = 0x000, kDpramEpCtrl = 0x008, kDpramBufCtrl = 0x080,
-                          kDpramEp0Buffer = 0x100, kDpramFirstFree = 0x180;
-inline constexpr uint32_t kEpCtrlEnable = 1u << 31, kEpCtrlIntPerBuffer = 1u << 29, kEpCtrlTypeShift = 26;
-inline constexpr uint32_t kBufFull = 1u << 15, kBufData1 = 1u << 13, kBufStall = 1u << 11,
-                          kBufAvailable = 1u << 10, kBufLengthMask = 0x3FFu;
-
-// The Cortex-M0+ system control space.
-inline constexpr uint32_t kNvicIser = 0xE000E100u, kNvicIcpr = 0xE000E280u;
 
 }  // namespace radbake::board::rp2040

@@ -1,5 +1,5 @@
 // The device-controller driver (firmware/usb/dcd.h) for the RP2040's USB controller (datasheet
-// 4.1), polled: usb_poll reads the interrupt status and turns each cause into a usbd_event.
+// 4.1), polled: dcd_poll (dcd_rp2040.h) reads the interrupt status and turns each cause into a usbd_event.
 //
 // Each endpoint has one 64-byte buffer in the controller's dual-port RAM and a buffer-control
 // word that hands it to the controller (AVAILABLE) with the packet's length and data PID; the
@@ -9,15 +9,15 @@
 // flipped after every packet (DATA1 first on EP0 after a SETUP, DATA0 after open or clear-halt).
 #include <stddef.h>
 
-#include "pico_board.h"
-#include "rp2040.h"
+#include "dcd_rp2040.h"
+#include "rp2040_usb.h"
 #include "usb/dcd.h"
 #include "usb/usb_config.h"
 
 namespace radbake::fw::usb {
 namespace {
 
-using namespace board::rp2040;
+using namespace rp2040;
 
 // The highest endpoint number the configuration uses, plus one (usb_config.h numbers them 1, 2).
 constexpr uint8_t kEndpointNumbers = 3;
@@ -265,20 +265,18 @@ void dcd_edpt_clear_stall(uint8_t address) {
 
 }  // namespace radbake::fw::usb
 
-namespace radbake::board {
+namespace radbake::fw::usb::rp2040 {
 
-void usb_poll() {
-  using namespace rp2040;
+void dcd_poll() {
   const uint32_t causes = reg(kUsbRegs + kUsbInts);
   // In the order they happened on the bus: a reset voids everything before it; a packet that
   // ended a control transfer's status stage comes before the next SETUP.
-  if ((causes & kIntBusReset) != 0) fw::usb::on_bus_reset();
-  if ((causes & kIntBuffStatus) != 0) fw::usb::on_buffers();
-  if ((causes & kIntSetupReq) != 0) fw::usb::on_setup();
+  if ((causes & kIntBusReset) != 0) usb::on_bus_reset();
+  if ((causes & kIntBuffStatus) != 0) usb::on_buffers();
+  if ((causes & kIntSetupReq) != 0) usb::on_setup();
 }
 
-void usb_wait() {
-  using namespace rp2040;
+void dcd_wait() {
   // Clear the wake-up left by events already handled, look once more, then sleep: an event in
   // between sets the pending bit again and WFI returns at once.
   reg(kNvicIcpr) = 1u << kUsbIrq;
@@ -286,4 +284,4 @@ void usb_wait() {
   asm volatile("wfi" ::: "memory");
 }
 
-}  // namespace radbake::board
+}  // namespace radbake::fw::usb::rp2040
