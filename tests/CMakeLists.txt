@@ -5,6 +5,7 @@ include(GoogleTest)
 add_executable(radbake_tests
   firmware/southwell_test.cpp
   firmware/session_test.cpp
+  firmware/board_loop_test.cpp
   host/reference_solvers_test.cpp
   host/quantise_test.cpp
   host/fixed_vs_reference_test.cpp
@@ -19,7 +20,7 @@ add_executable(radbake_tests
   support/fixed_error_bound.cpp
   support/faulty_transport.cpp
 )
-target_link_libraries(radbake_tests PRIVATE radbake_host radbake_formfactor GTest::gtest_main)
+target_link_libraries(radbake_tests PRIVATE radbake_host radbake_formfactor radbake_board_loop GTest::gtest_main)
 target_include_directories(radbake_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 # The udev rule cannot include the shared USB identity; its test reads it.
 target_compile_definitions(radbake_tests PRIVATE RADBAKE_UDEV_RULES="${PROJECT_SOURCE_DIR}/boards/udev/60-radbake.rules")

@@ -1,7 +1,7 @@
 // The RP2040 registers this board uses (RP2040 datasheet, chapter 2 for the system blocks; the USB
 // controller's are its driver's, firmware/usb/portable/raspberrypi/rp2040/rp2040_usb.h), as block
-// bases and offsets. Every APB/AHB block also has atomic aliases: +0x2000
-// sets the written bits, +0x3000 clears them (datasheet 2.1.2), so a read-modify-write is never needed.
+// bases and offsets. Every APB/AHB block also has atomic aliases: +0x2000 sets the written bits,
+// +0x3000 clears them (datasheet 2.1.2), so a read-modify-write is never needed.
 #pragma once
 
 #include <stdint.h>
