@@ -94,7 +94,12 @@ void BM_BakeViewChange(benchmark::State& state) {
 
 // 70 mm patches: 534 patches, a bake of a few seconds.
 BENCHMARK(BM_BakeFull)->Arg(70)->Unit(benchmark::kMillisecond)->Iterations(3)->Repetitions(3)->ReportAggregatesOnly(true);
-BENCHMARK(BM_BakeMaterialChange)->Arg(70)->Unit(benchmark::kMillisecond)->Iterations(3)->Repetitions(3)->ReportAggregatesOnly(true);
+BENCHMARK(BM_BakeMaterialChange)
+    ->Arg(70)
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(3)
+    ->Repetitions(3)
+    ->ReportAggregatesOnly(true);
 BENCHMARK(BM_BakeViewChange)->Arg(70)->Unit(benchmark::kMillisecond)->Iterations(3)->Repetitions(3)->ReportAggregatesOnly(true);
 
 }  // namespace

@@ -18,8 +18,7 @@ int main(int argc, char** argv) {
   const radbake::QuantisedScene q = radbake::quantise(radbake::bench::closed_scene(n, 0.9, channels));
   std::vector<std::uint32_t> arena(radbake::fw::solver_arena_bytes(q.patch_count, q.channel_count) / 4 + 1);
   radbake::fw::Solver s;
-  radbake::fw::solver_init(s, reinterpret_cast<std::uint8_t*>(arena.data()), arena.size() * 4, q.patch_count,
-                           q.channel_count);
+  radbake::fw::solver_init(s, reinterpret_cast<std::uint8_t*>(arena.data()), arena.size() * 4, q.patch_count, q.channel_count);
   for (std::uint16_t i = 0; i < q.patch_count; ++i)
     radbake::fw::solver_set_patch(s, i, q.area[i], &q.reflectance[i * q.channel_count], &q.emission[i * q.channel_count]);
   radbake::fw::solver_start(s);

@@ -43,7 +43,10 @@ void cut(const AxisRectangle& r, double step, std::vector<AxisRectangle>& out) {
   const int nu = static_cast<int>(std::lround(r.u.length() / step)), nv = static_cast<int>(std::lround(r.v.length() / step));
   for (int a = 0; a < nu; ++a)
     for (int b = 0; b < nv; ++b)
-      out.push_back({r.normal_axis, r.offset, r.facing, {r.u.lo + a * step, r.u.lo + (a + 1) * step},
+      out.push_back({r.normal_axis,
+                     r.offset,
+                     r.facing,
+                     {r.u.lo + a * step, r.u.lo + (a + 1) * step},
                      {r.v.lo + b * step, r.v.lo + (b + 1) * step}});
 }
 
@@ -61,11 +64,11 @@ std::vector<AxisRectangle> cube(int cells, bool closed) {
 // A block [x0, x1] × [0, h] × [z0, z1] standing on the floor y = 0 (y up, as in the Cornell box),
 // its five faces outward, cut into cells of side `step`.
 void add_block(double x0, double x1, double z0, double z1, double h, double step, std::vector<AxisRectangle>& out) {
-  cut({1, h, 1, {z0, z1}, {x0, x1}}, step, out);   // top: axis y, u along z, v along x
-  cut({0, x0, -1, {0, h}, {z0, z1}}, step, out);   // −x: u along y, v along z
-  cut({0, x1, 1, {0, h}, {z0, z1}}, step, out);    // +x
-  cut({2, z0, -1, {x0, x1}, {0, h}}, step, out);   // −z: u along x, v along y
-  cut({2, z1, 1, {x0, x1}, {0, h}}, step, out);    // +z
+  cut({1, h, 1, {z0, z1}, {x0, x1}}, step, out);  // top: axis y, u along z, v along x
+  cut({0, x0, -1, {0, h}, {z0, z1}}, step, out);  // −x: u along y, v along z
+  cut({0, x1, 1, {0, h}, {z0, z1}}, step, out);   // +x
+  cut({2, z0, -1, {x0, x1}, {0, h}}, step, out);  // −z: u along x, v along y
+  cut({2, z1, 1, {x0, x1}, {0, h}}, step, out);   // +z
 }
 
 // The closed Cornell box on a grid of cells × cells per wall (cells a multiple of 8): a short and a
@@ -73,8 +76,8 @@ void add_block(double x0, double x1, double z0, double z1, double h, double step
 std::vector<AxisRectangle> closed_cornell(int cells) {
   std::vector<AxisRectangle> patches = cube(cells, true);
   const double step = 1.0 / cells;
-  add_block(0.5, 0.75, 0.125, 0.375, 0.25, step, patches);   // short
-  add_block(0.125, 0.375, 0.5, 0.75, 0.5, step, patches);    // tall
+  add_block(0.5, 0.75, 0.125, 0.375, 0.25, step, patches);  // short
+  add_block(0.125, 0.375, 0.5, 0.75, 0.5, step, patches);   // tall
   return patches;
 }
 
@@ -157,11 +160,15 @@ void BM_ExactOpenShell(benchmark::State& state) {
   report_time(state, f.patch_count, seconds);
   report_pair_errors(state, rectangles, f);
 }
-BENCHMARK(BM_ExactOpenShell)->Apply([](benchmark::internal::Benchmark* b) {
-  for (int cells : {8, 16}) b->Args({cells, 8});
-  b->Args({16, 4});
-  if (kLarge) b->Args({32, 8});
-})->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
+BENCHMARK(BM_ExactOpenShell)
+    ->Apply([](benchmark::internal::Benchmark* b) {
+      for (int cells : {8, 16}) b->Args({cells, 8});
+      b->Args({16, 4});
+      if (kLarge) b->Args({32, 8});
+    })
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->Iterations(1);
 
 // Any method on the open shell. arg 0: cells; arg 1: resolution or samples.
 void BM_OpenShell(benchmark::State& state, const char* name) {
@@ -203,9 +210,15 @@ void BM_ParallelSquares(benchmark::State& state, const char* name) {
 }
 BENCHMARK_CAPTURE(BM_ParallelSquares, high, "high")->Args({8, 16})->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
 BENCHMARK_CAPTURE(BM_ParallelSquares, raycast, "raycast")
-    ->ArgsProduct({{8}, {4, 16, 64}})->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
+    ->ArgsProduct({{8}, {4, 16, 64}})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->Iterations(1);
 BENCHMARK_CAPTURE(BM_ParallelSquares, hemicube, "hemicube")
-    ->ArgsProduct({{8}, {32, 128, 512}})->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
+    ->ArgsProduct({{8}, {32, 128, 512}})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->Iterations(1);
 
 // Any method on the closed Cornell box with its blocks. arg 0: cells; arg 1: resolution or
 // samples. Row-sum error over the patches left after culling (those wholly under a block).
@@ -318,7 +331,12 @@ void BM_CornellRates(benchmark::State& state, const char* name) {
   state.counters["traced_share"] = static_cast<double>(stats.pairs_traced) / static_cast<double>(stats.pairs);
   state.counters["rays_vs_raw"] = static_cast<double>(stats.rays) / stats.seconds / raw;
 }
-BENCHMARK_CAPTURE(BM_CornellRates, raycast, "raycast")->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
+BENCHMARK_CAPTURE(BM_CornellRates, raycast, "raycast")
+    ->Arg(1)
+    ->Arg(2)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->Iterations(1);
 BENCHMARK_CAPTURE(BM_CornellRates, high, "high")->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
 
 }  // namespace

@@ -42,10 +42,10 @@ class ConnectedEmulator {
       return;
     }
     announced_ = std::make_unique<AnnouncedEmulator>(link == EmulatorLink::pty ? "pty" : "tcp:0", std::move(args));
-    if (link == EmulatorLink::pty)
-      transport_ = std::make_unique<SerialTransport>(SerialTarget{announced_->where()});
+    if (link == EmulatorLink::pty) transport_ = std::make_unique<SerialTransport>(SerialTarget{announced_->where()});
     else
-      transport_ = std::make_unique<TcpTransport>(TcpTarget{"127.0.0.1", static_cast<std::uint16_t>(std::stoi(announced_->where()))});
+      transport_ = std::make_unique<TcpTransport>(
+          TcpTarget{"127.0.0.1", static_cast<std::uint16_t>(std::stoi(announced_->where()))});
   }
   Transport& transport() { return *transport_; }
 

@@ -26,8 +26,7 @@ struct Resident {
 
 void start(fw::Solver& solver, std::vector<std::uint32_t>& arena, const QuantisedScene& q) {
   const std::size_t channels = q.channel_count;
-  fw::solver_init(solver, reinterpret_cast<std::uint8_t*>(arena.data()), arena.size() * 4, q.patch_count,
-                  q.channel_count);
+  fw::solver_init(solver, reinterpret_cast<std::uint8_t*>(arena.data()), arena.size() * 4, q.patch_count, q.channel_count);
   for (std::uint16_t i = 0; i < q.patch_count; ++i)
     fw::solver_set_patch(solver, i, q.area[i], &q.reflectance[i * channels], &q.emission[i * channels]);
   fw::solver_start(solver);
@@ -50,8 +49,8 @@ void BM_FixedPointShot(benchmark::State& state) {
     benchmark::DoNotOptimize(fw::solver_shoot(solver, q.column(fw::solver_next_shooter(solver))));
   }
   state.SetItemsProcessed(state.iterations() * n * channels);
-  state.counters["ns_per_update"] = benchmark::Counter(
-      static_cast<double>(state.iterations() * n * channels), benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  state.counters["ns_per_update"] = benchmark::Counter(static_cast<double>(state.iterations() * n * channels),
+                                                       benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
 BENCHMARK(BM_FixedPointShot)->Args({256, 1})->Args({256, 3})->Args({1024, 1})->Args({1024, 3})->Unit(benchmark::kMicrosecond);
 
@@ -93,8 +92,6 @@ BENCHMARK(BM_ReferenceRowOps)->ArgsProduct({{0, 1, 2}, {50, 90}})->Unit(benchmar
 
 }  // namespace
 }  // namespace radbake::bench
-
-
 
 namespace radbake::bench {
 namespace {

@@ -29,7 +29,8 @@ void RadiosityProblem::validate() const {
   }
   for (std::size_t k = 0; k < n * n; ++k)
     if (!(form_factors[k] >= 0.0 && form_factors[k] <= 1.0))
-      refuse("F(" + std::to_string(k / n) + "," + std::to_string(k % n) + ") = " + std::to_string(form_factors[k]) + " is not in [0, 1]");
+      refuse("F(" + std::to_string(k / n) + "," + std::to_string(k % n) + ") = " + std::to_string(form_factors[k]) +
+             " is not in [0, 1]");
 }
 
 }  // namespace radbake

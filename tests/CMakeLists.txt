@@ -46,6 +46,14 @@ if(TARGET radbake_solver_float_check)
             -P ${CMAKE_CURRENT_SOURCE_DIR}/firmware/check_no_heap.cmake)
 endif()
 
+# The tree keeps its format: scripts/format --check lists any source .clang-format would change.
+find_program(RADBAKE_CLANG_FORMAT clang-format)
+if(RADBAKE_CLANG_FORMAT)
+  add_test(NAME tree_is_formatted COMMAND ${PROJECT_SOURCE_DIR}/scripts/format --check WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+else()
+  radbake_test_tool_missing("clang-format (Debian: clang-format), for the format check")
+endif()
+
 # The CLI as a user runs it: exit status and the shape of what it prints.
 add_test(NAME cli_devices_lists_as_json COMMAND radbake devices --json)
 set_tests_properties(cli_devices_lists_as_json PROPERTIES PASS_REGULAR_EXPRESSION "\"devices\": \\[")

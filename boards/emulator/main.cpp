@@ -44,8 +44,10 @@ struct Options {
 };
 
 [[noreturn]] void usage(const char* why) {
-  std::fprintf(stderr, "radbake-emulator: %s\nusage: radbake-emulator [--profile 16k|64k|264k] [--arena-bytes N] "
-                       "[--link stdio|pty|tcp:PORT|usbredir:PORT] [--session ID]\n", why);
+  std::fprintf(stderr,
+               "radbake-emulator: %s\nusage: radbake-emulator [--profile 16k|64k|264k] [--arena-bytes N] "
+               "[--link stdio|pty|tcp:PORT|usbredir:PORT] [--session ID]\n",
+               why);
   std::exit(2);
 }
 
@@ -196,8 +198,8 @@ int serve_usbredir(const Options& options, int port) {
   fw::usb::usbd_init(usb);
 
   // usb_bulk until the host speaks on the HID interface: usb_link switches the session's link.
-  const fw::SessionIdentity identity = fw::board_session_identity(
-      emulator::kTargetName, RADBAKE_BUILD_ID, protocol::LinkKind::usb_bulk, boot_session(options.session));
+  const fw::SessionIdentity identity = fw::board_session_identity(emulator::kTargetName, RADBAKE_BUILD_ID,
+                                                                  protocol::LinkKind::usb_bulk, boot_session(options.session));
   const fw::SessionMemory memory = g_memory.memory(options.profile.arena_bytes, options.profile.max_payload);
   fw::session_init(g_session, identity, memory, emulator::usb_link_writer(g_usb_link));
   for (;;) {
@@ -219,8 +221,8 @@ int main(int argc, char** argv) {
   Link link = open_link(options.link);
 
   const fw::SessionIdentity identity = fw::board_session_identity(
-      emulator::kTargetName, RADBAKE_BUILD_ID,
-      options.link == "pty" ? protocol::LinkKind::uart : protocol::LinkKind::byte_stream, boot_session(options.session));
+      emulator::kTargetName, RADBAKE_BUILD_ID, options.link == "pty" ? protocol::LinkKind::uart : protocol::LinkKind::byte_stream,
+      boot_session(options.session));
   const fw::SessionMemory memory = g_memory.memory(options.profile.arena_bytes, options.profile.max_payload);
   fw::session_init(g_session, identity, memory, fw::LinkWriter{&link, write_all});
 

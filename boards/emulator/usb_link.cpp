@@ -12,10 +12,8 @@ namespace {
 void write_to_host(void* context, const uint8_t* bytes, size_t length) {
   // What does not fit the stack's send queue is dropped (and counted by it): the host's
   // retransmission recovers it, as on a board.
-  if (static_cast<UsbLink*>(context)->hid)
-    fw::usb::hid_write(bytes, length);
-  else
-    fw::usb::vendor_write(bytes, length);
+  if (static_cast<UsbLink*>(context)->hid) fw::usb::hid_write(bytes, length);
+  else fw::usb::vendor_write(bytes, length);
 }
 
 }  // namespace

@@ -55,10 +55,10 @@ struct Request {
   uint64_t id;
   uint8_t endpoint;
   uint8_t type;
-  uint32_t length;               // IN: the most the peer takes; OUT: the bytes it sent
-  uint8_t* out = nullptr;        // OUT data, the parser's until usbredirparser_free_packet_data
-  uint32_t done = 0;             // OUT bytes the device took
-  std::vector<uint8_t> in;       // IN bytes the device sent
+  uint32_t length;          // IN: the most the peer takes; OUT: the bytes it sent
+  uint8_t* out = nullptr;   // OUT data, the parser's until usbredirparser_free_packet_data
+  uint32_t done = 0;        // OUT bytes the device took
+  std::vector<uint8_t> in;  // IN bytes the device sent
 };
 
 struct Bus {
@@ -314,8 +314,7 @@ bool poll_interrupts() {
 }
 
 void pump() {
-  if (g_bus.connect_requested && g_bus.peer_hello && !g_bus.announced && !g_bus.broken)
-    g_bus.announced = announce();
+  if (g_bus.connect_requested && g_bus.peer_hello && !g_bus.announced && !g_bus.broken) g_bus.announced = announce();
   for (bool progress = true; progress;) {
     progress = false;
     for (size_t s = 1; s < kSlots; ++s)
@@ -436,10 +435,8 @@ void on_control(void*, uint64_t id, usb_redir_control_packet_header* h, uint8_t*
                                       static_cast<uint8_t>(h->length >> 8)};
   const bool in = (h->requesttype & kDirIn) != 0;
   ControlOutcome r;
-  if (!in && data_length != h->length)
-    r.status = usb_redir_inval;
-  else
-    r = control_transfer(setup, data, in ? 0 : static_cast<size_t>(data_length));
+  if (!in && data_length != h->length) r.status = usb_redir_inval;
+  else r = control_transfer(setup, data, in ? 0 : static_cast<size_t>(data_length));
   if (data != nullptr) usbredirparser_free_packet_data(g_bus.parser, data);
   usb_redir_control_packet_header answer_header = *h;
   answer_header.status = r.status;

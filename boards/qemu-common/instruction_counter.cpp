@@ -25,12 +25,7 @@ uint32_t counter_loop_ticks(uint32_t iterations) {
 #else
 #define RADBAKE_SUBTRACT_ONE "1: subs %0, %0, #1\n"
 #endif
-  asm volatile(
-      RADBAKE_SUBTRACT_ONE
-      "   bne 1b\n"
-      : "+l"(iterations)
-      :
-      : "cc");
+  asm volatile(RADBAKE_SUBTRACT_ONE "   bne 1b\n" : "+l"(iterations) : : "cc");
   return counter_elapsed(start, counter_now());
 }
 

@@ -27,9 +27,7 @@ using namespace radbake;
 fw::SessionStorage<board::kArenaBytes, board::kMaxPayload> g_memory;
 fw::Session g_session;
 
-extern "C" void radbake_board_link_write(void*, const uint8_t* bytes, size_t length) {
-  board::link_write(bytes, length);
-}
+extern "C" void radbake_board_link_write(void*, const uint8_t* bytes, size_t length) { board::link_write(bytes, length); }
 
 struct Counts {
   uint32_t shots_at_start = 0;
@@ -119,8 +117,8 @@ extern "C" [[noreturn]] void radbake_board_main() {
 
   // A launcher writes a fresh random nonce every boot; without one (a debugger's plain load) every
   // boot looks alike, which the protocol tolerates but cannot then detect as a reset.
-  const fw::SessionIdentity identity = fw::board_session_identity(
-      board::kTargetName, RADBAKE_BUILD_ID, protocol::LinkKind::uart, fw::session_id_from(board::g_boot_parameters.nonce));
+  const fw::SessionIdentity identity = fw::board_session_identity(board::kTargetName, RADBAKE_BUILD_ID, protocol::LinkKind::uart,
+                                                                  fw::session_id_from(board::g_boot_parameters.nonce));
   fw::session_init(g_session, identity, g_memory.memory(), fw::LinkWriter{nullptr, radbake_board_link_write});
 
   UartPort port{counting, Counts{}, g_session.state};

@@ -36,8 +36,20 @@ namespace {
 using Handler = void (*)();
 // Initial stack pointer, then reset, NMI, HardFault, MemManage, BusFault, UsageFault (the last
 // three reserved on v6-M), four reserved, SVCall, DebugMon, reserved, PendSV, SysTick.
-__attribute__((section(".vectors"), used)) const Handler kVectors[16] = {
-    reinterpret_cast<Handler>(&__stack_top), radbake_reset, radbake_fault, radbake_fault, radbake_fault,
-    radbake_fault, radbake_fault, nullptr, nullptr, nullptr, nullptr, radbake_fault, radbake_fault, nullptr,
-    radbake_fault, radbake_fault};
+__attribute__((section(".vectors"), used)) const Handler kVectors[16] = {reinterpret_cast<Handler>(&__stack_top),
+                                                                         radbake_reset,
+                                                                         radbake_fault,
+                                                                         radbake_fault,
+                                                                         radbake_fault,
+                                                                         radbake_fault,
+                                                                         radbake_fault,
+                                                                         nullptr,
+                                                                         nullptr,
+                                                                         nullptr,
+                                                                         nullptr,
+                                                                         radbake_fault,
+                                                                         radbake_fault,
+                                                                         nullptr,
+                                                                         radbake_fault,
+                                                                         radbake_fault};
 }  // namespace

@@ -20,8 +20,8 @@ inline constexpr uint32_t kGpioA = 0x40004000u;
 inline constexpr uint32_t kGpioAfsel = 0x420, kGpioDen = 0x51C;
 
 inline constexpr uint32_t kUart0 = 0x4000C000u;  // a PL011
-inline constexpr uint32_t kUartDr = 0x000, kUartFr = 0x018, kUartIbrd = 0x024, kUartFbrd = 0x028,
-                          kUartLcrh = 0x02C, kUartCr = 0x030, kUartImsc = 0x038;
+inline constexpr uint32_t kUartDr = 0x000, kUartFr = 0x018, kUartIbrd = 0x024, kUartFbrd = 0x028, kUartLcrh = 0x02C,
+                          kUartCr = 0x030, kUartImsc = 0x038;
 inline constexpr uint32_t kFrRxEmpty = 1u << 4, kFrTxFull = 1u << 5;
 inline constexpr uint32_t kLcrhFifos = 1u << 4, kLcrh8Bits = 3u << 5;
 inline constexpr uint32_t kCrEnable = 1u << 0, kCrTx = 1u << 8, kCrRx = 1u << 9;

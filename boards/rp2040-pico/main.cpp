@@ -30,15 +30,13 @@ uint8_t g_unique_id[board::kUniqueIdBytes];
 protocol::LinkKind g_link = protocol::LinkKind::usb_bulk;
 uint32_t g_session_id;
 
-constexpr fw::usb::UsbIdentity kUsbIdentity{
-    board::kUsbProduct, fw::usb::bcd_release(fw::kFirmwareMajor, fw::kFirmwareMinor, fw::kFirmwarePatch),
-    g_unique_id, board::kUniqueIdBytes};
+constexpr fw::usb::UsbIdentity kUsbIdentity{board::kUsbProduct,
+                                            fw::usb::bcd_release(fw::kFirmwareMajor, fw::kFirmwareMinor, fw::kFirmwarePatch),
+                                            g_unique_id, board::kUniqueIdBytes};
 
 extern "C" void radbake_board_link_write(void*, const uint8_t* bytes, size_t length) {
-  if (g_link == protocol::LinkKind::usb_hid)
-    fw::usb::hid_write(bytes, length);
-  else
-    fw::usb::vendor_write(bytes, length);
+  if (g_link == protocol::LinkKind::usb_hid) fw::usb::hid_write(bytes, length);
+  else fw::usb::vendor_write(bytes, length);
 }
 
 // Each session (the first, and one for every change of interface) takes the next id.

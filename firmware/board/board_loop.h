@@ -48,10 +48,8 @@ void board_loop_turn(Session& session, Port& port) {
   if (n > 0) {
     session_receive(session, bytes, n);
   } else if (session.state == protocol::TargetState::solving) {
-    if constexpr (requires { port.shot(session); })
-      port.shot(session);
-    else
-      session_poll(session, 1);
+    if constexpr (requires { port.shot(session); }) port.shot(session);
+    else session_poll(session, 1);
   } else {
     port.wait(session);
   }

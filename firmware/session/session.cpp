@@ -20,8 +20,8 @@ void send(Session& s, MessageType type, uint16_t sequence, uint8_t flags, const 
   const bool refusal = (flags & protocol::kFlagUnsequenced) != 0;
   uint8_t* out = refusal ? s.refusal : s.memory.answer;
   const size_t capacity = refusal ? sizeof s.refusal : protocol::frame_wire_bytes(s.memory.max_payload);
-  const size_t n = protocol::encode_frame(header, payload, s.memory.scratch, s.memory.max_payload + protocol::kFrameOverhead,
-                                          out, capacity);
+  const size_t n = protocol::encode_frame(header, payload, s.memory.scratch, s.memory.max_payload + protocol::kFrameOverhead, out,
+                                          capacity);
   if (n == 0) return;  // cannot happen: every answer is sized below max_payload
   if (!refusal) {
     s.answer_bytes = n;
@@ -31,8 +31,7 @@ void send(Session& s, MessageType type, uint16_t sequence, uint8_t flags, const 
   s.link.write(s.link.context, out, n);
 }
 
-void send_error(Session& s, uint16_t sequence, ErrorCode code, uint16_t detail = 0, uint32_t value = 0,
-                uint8_t flags = 0) {
+void send_error(Session& s, uint16_t sequence, ErrorCode code, uint16_t detail = 0, uint32_t value = 0, uint8_t flags = 0) {
   const protocol::ErrorReply e{code, detail, value};
   const size_t n = protocol::encode(e, s.payload, sizeof s.payload);
   send(s, MessageType::error, sequence, flags, s.payload, n);
@@ -181,8 +180,7 @@ void on_resident_column(Session& s, const protocol::Frame& f, const protocol::Co
     return send_error(s, f.header.sequence, ErrorCode::out_of_order, run.column, s.columns_loaded);
   if (run.offset != s.column_offset)
     return send_error(s, f.header.sequence, ErrorCode::out_of_order, run.offset, s.column_offset);
-  if (run.offset != 0 && run.shift != s.column_shift)
-    return send_error(s, f.header.sequence, ErrorCode::bad_column, run.column);
+  if (run.offset != 0 && run.shift != s.column_shift) return send_error(s, f.header.sequence, ErrorCode::bad_column, run.column);
   if (!store_run(run, run_body(f), run_body_bytes(f), s.mantissas + size_t{run.column} * s.patch_count))
     return send_error(s, f.header.sequence, ErrorCode::bad_column, run.column);
   s.column_shift = run.shift;

@@ -70,11 +70,11 @@ struct Session {
   uint16_t patch_count;
   uint8_t channel_count;
   uint16_t patches_loaded;
-  uint16_t* mantissas;  // resident: n columns of n; streaming: two slots of n
-  uint8_t* shifts;      // resident: one per column
-  uint16_t columns_loaded;    // resident: complete columns
-  uint16_t column_offset;     // resident: entries of the column in progress
-  uint8_t column_shift;       // resident: shift of the column in progress
+  uint16_t* mantissas;      // resident: n columns of n; streaming: two slots of n
+  uint8_t* shifts;          // resident: one per column
+  uint16_t columns_loaded;  // resident: complete columns
+  uint16_t column_offset;   // resident: entries of the column in progress
+  uint8_t column_shift;     // resident: shift of the column in progress
   struct Slot {
     uint16_t column;  // the patch whose column this slot holds, kNoColumn if none
     uint16_t received;
@@ -87,7 +87,7 @@ struct Session {
   bool answered;  // an answer is cached for last_sequence
   uint16_t last_sequence;
   size_t answer_bytes;
-  uint8_t payload[64];  // small answers are built here before framing
+  uint8_t payload[64];                                                            // small answers are built here before framing
   uint8_t refusal[protocol::frame_wire_bytes(sizeof(protocol::ErrorReply) + 8)];  // refusals, framed
 };
 

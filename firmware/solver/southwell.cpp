@@ -64,13 +64,12 @@ size_t solver_arena_bytes(uint16_t patch_count, uint8_t channel_count) {
   if (patch_count == 0 || channel_count == 0 || channel_count > kMaxChannels) return 0;
   const size_t n = patch_count;
   const size_t values = n * channel_count;
-  return n * sizeof(uint32_t)                       // area
-         + 2 * values * sizeof(uint32_t)            // radiosity, unshot
-         + 2 * align4(values * sizeof(uint16_t));   // reflectance, carry
+  return n * sizeof(uint32_t)                      // area
+         + 2 * values * sizeof(uint32_t)           // radiosity, unshot
+         + 2 * align4(values * sizeof(uint16_t));  // reflectance, carry
 }
 
-SolverError solver_init(Solver& s, uint8_t* arena, size_t arena_bytes, uint16_t patch_count,
-                        uint8_t channel_count) {
+SolverError solver_init(Solver& s, uint8_t* arena, size_t arena_bytes, uint16_t patch_count, uint8_t channel_count) {
   s = Solver{};
   if (patch_count == 0) return SolverError::bad_patch_count;
   if (channel_count == 0 || channel_count > kMaxChannels) return SolverError::bad_channel_count;

@@ -31,24 +31,24 @@ inline constexpr uint8_t kMaxChannels = 3;
 
 enum class SolverError : uint8_t {
   none = 0,
-  bad_patch_count,       // zero patches
-  bad_channel_count,     // not 1..kMaxChannels
-  arena_too_small,       // the scene does not fit the board's memory
-  bad_patch_index,       // index ≥ patch count
-  bad_area,              // area zero, or the scene's total above kAreaTotalMax
-  bad_emission,          // above kRadiosityCeiling
-  not_started,           // solver_start has not succeeded since the last change
-  bad_column,            // null mantissas or shift above kColumnShiftMax
-  column_unavailable,    // the column source could not supply the shooter's column
+  bad_patch_count,     // zero patches
+  bad_channel_count,   // not 1..kMaxChannels
+  arena_too_small,     // the scene does not fit the board's memory
+  bad_patch_index,     // index ≥ patch count
+  bad_area,            // area zero, or the scene's total above kAreaTotalMax
+  bad_emission,        // above kRadiosityCeiling
+  not_started,         // solver_start has not succeeded since the last change
+  bad_column,          // null mantissas or shift above kColumnShiftMax
+  column_unavailable,  // the column source could not supply the shooter's column
 };
 
 const char* solver_error_name(SolverError error);
 
 enum class StopReason : uint8_t {
   running = 0,
-  converged,    // unshot power at most the tolerance times the emitted power
-  shot_limit,   // the shot limit was reached first
-  error,        // a column was missing or invalid; see SolveReport::error
+  converged,   // unshot power at most the tolerance times the emitted power
+  shot_limit,  // the shot limit was reached first
+  error,       // a column was missing or invalid; see SolveReport::error
 };
 
 const char* stop_reason_name(StopReason reason);
@@ -56,10 +56,10 @@ const char* stop_reason_name(StopReason reason);
 // Everything the solve can tell about itself, in integer units the host converts.
 struct SolveReport {
   uint32_t shots;
-  uint64_t emitted_power;     // Σ E·A at the start
-  uint64_t unshot_power;      // Σ ΔB·A now
-  int64_t residue_q16;        // Σ A·carry in 2^-16 LSB·area: received energy below one LSB, held back
-  uint32_t saturations;       // B or ΔB additions clamped at kRadiosityCeiling
+  uint64_t emitted_power;  // Σ E·A at the start
+  uint64_t unshot_power;   // Σ ΔB·A now
+  int64_t residue_q16;     // Σ A·carry in 2^-16 LSB·area: received energy below one LSB, held back
+  uint32_t saturations;    // B or ΔB additions clamped at kRadiosityCeiling
   StopReason stop;
   SolverError error;
 };
@@ -79,13 +79,13 @@ struct Solver {
   uint16_t patch_count;
   uint8_t channel_count;
   bool started;
-  uint32_t* area;          // [patch]
-  uint32_t* radiosity;     // [patch · channels + channel]
-  uint32_t* unshot;        // [patch · channels + channel]
-  uint16_t* reflectance;   // [patch · channels + channel], Q0.16
-  int16_t* carry;          // [patch · channels + channel], 2^-16 LSB, in [−½, ½) LSB
+  uint32_t* area;         // [patch]
+  uint32_t* radiosity;    // [patch · channels + channel]
+  uint32_t* unshot;       // [patch · channels + channel]
+  uint16_t* reflectance;  // [patch · channels + channel], Q0.16
+  int16_t* carry;         // [patch · channels + channel], 2^-16 LSB, in [−½, ½) LSB
   uint64_t area_total;
-  uint16_t next_shooter;   // patch with the largest unshot power (lowest index on ties)
+  uint16_t next_shooter;       // patch with the largest unshot power (lowest index on ties)
   uint16_t following_shooter;  // with lookahead, the one after it; else equal to next_shooter
   bool lookahead;
   SolveReport report;
@@ -95,13 +95,12 @@ struct Solver {
 size_t solver_arena_bytes(uint16_t patch_count, uint8_t channel_count);
 
 // Lays the scene's arrays out in the arena and zeroes them. The arena must be 4-byte aligned.
-SolverError solver_init(Solver& solver, uint8_t* arena, size_t arena_bytes, uint16_t patch_count,
-                        uint8_t channel_count);
+SolverError solver_init(Solver& solver, uint8_t* arena, size_t arena_bytes, uint16_t patch_count, uint8_t channel_count);
 
 // Sets one patch: area, reflectance and emission per channel (channel_count entries each).
 // B and ΔB start at the emission.
-SolverError solver_set_patch(Solver& solver, uint16_t index, uint32_t area,
-                             const uint16_t* reflectance_q16, const uint32_t* emission);
+SolverError solver_set_patch(Solver& solver, uint16_t index, uint32_t area, const uint16_t* reflectance_q16,
+                             const uint32_t* emission);
 
 // Checks every patch was set, then computes the emitted power and the first shooter.
 //

@@ -14,18 +14,31 @@ using protocol::WireWriter;
 // Vendor usage page, one application collection, a 64-byte input and a 64-byte output report,
 // no report IDs: the reports radbake/protocol/hid_report.h frames the stream in.
 constexpr uint8_t kReportDescriptor[] = {
-    0x06, kHidUsagePage & 0xFF, kHidUsagePage >> 8,                  // Usage Page (vendor)
-    0x09, 0x01,                                                      // Usage (1)
-    0xA1, 0x01,                                                      // Collection (Application)
-    0x09, 0x02,                                                      //   Usage (2)
-    0x15, 0x00,                                                      //   Logical Minimum (0)
-    0x26, 0xFF, 0x00,                                                //   Logical Maximum (255)
-    0x75, 0x08,                                                      //   Report Size (8)
-    0x95, protocol::kHidReportBytes,                                 //   Report Count (64)
-    0x81, 0x02,                                                      //   Input (Data, Variable, Absolute)
-    0x09, 0x03,                                                      //   Usage (3)
-    0x91, 0x02,                                                      //   Output (Data, Variable, Absolute)
-    0xC0,                                                            // End Collection
+    0x06,
+    kHidUsagePage & 0xFF,
+    kHidUsagePage >> 8,  // Usage Page (vendor)
+    0x09,
+    0x01,  // Usage (1)
+    0xA1,
+    0x01,  // Collection (Application)
+    0x09,
+    0x02,  //   Usage (2)
+    0x15,
+    0x00,  //   Logical Minimum (0)
+    0x26,
+    0xFF,
+    0x00,  //   Logical Maximum (255)
+    0x75,
+    0x08,  //   Report Size (8)
+    0x95,
+    protocol::kHidReportBytes,  //   Report Count (64)
+    0x81,
+    0x02,  //   Input (Data, Variable, Absolute)
+    0x09,
+    0x03,  //   Usage (3)
+    0x91,
+    0x02,  //   Output (Data, Variable, Absolute)
+    0xC0,  // End Collection
 };
 
 constexpr size_t kConfigurationBytes = 9 + (9 + 7 + 7) + (9 + 9 + 7 + 7);
@@ -159,20 +172,20 @@ size_t string_descriptor(const UsbIdentity& identity, uint8_t index, uint8_t* ou
       return finish(w);
     }
     case kStringManufacturer:
-      return ascii_string(text_length(config::kManufacturer), [](size_t k) { return config::kManufacturer[k]; }, out,
-                          capacity);
+      return ascii_string(
+          text_length(config::kManufacturer), [](size_t k) { return config::kManufacturer[k]; }, out, capacity);
     case kStringProduct:
-      return ascii_string(text_length(identity.product), [&](size_t k) { return identity.product[k]; }, out, capacity);
+      return ascii_string(
+          text_length(identity.product), [&](size_t k) { return identity.product[k]; }, out, capacity);
     case kStringSerial: {
       if (identity.unique_id_bytes == 0 || identity.unique_id_bytes > config::kUniqueIdBytesMax) return 0;
       const uint8_t* id = identity.unique_id;
       return ascii_string(
           2u * identity.unique_id_bytes,
-          [id](size_t k) { return hex_digit(static_cast<uint8_t>(k % 2 == 0 ? id[k / 2] >> 4 : id[k / 2] & 0x0F)); },
-          out, capacity);
+          [id](size_t k) { return hex_digit(static_cast<uint8_t>(k % 2 == 0 ? id[k / 2] >> 4 : id[k / 2] & 0x0F)); }, out,
+          capacity);
     }
-    default:
-      return 0;
+    default: return 0;
   }
 }
 

@@ -46,12 +46,9 @@ void take_report(uint16_t received) {
     case protocol::HidReportStatus::payload:
       g_hid.rx.push(report.payload, report.length);  // fits: armed only with a report's room free
       break;
-    case protocol::HidReportStatus::empty:
-      break;  // padding or keep-alive
+    case protocol::HidReportStatus::empty: break;  // padding or keep-alive
     case protocol::HidReportStatus::bad_length:
-    case protocol::HidReportStatus::truncated:
-      ++g_hid.malformed;
-      break;
+    case protocol::HidReportStatus::truncated: ++g_hid.malformed; break;
   }
 }
 
@@ -99,8 +96,7 @@ ControlAnswer hid_control_request(const SetupPacket& s, uint8_t* buffer, size_t 
       if (!is_in(s) || capacity < 1) return kStall;
       buffer[0] = g_hid.idle_rate;
       return {true, 1};
-    default:
-      return kStall;  // no boot protocol; OUT reports come on the interrupt endpoint, not SET_REPORT
+    default: return kStall;  // no boot protocol; OUT reports come on the interrupt endpoint, not SET_REPORT
   }
 }
 

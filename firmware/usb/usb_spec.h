@@ -34,16 +34,16 @@ inline constexpr uint8_t device = 0, interface = 1, endpoint = 2;
 
 namespace request {
 inline constexpr uint8_t get_status = 0, clear_feature = 1, set_feature = 3, set_address = 5, get_descriptor = 6,
-                         set_descriptor = 7, get_configuration = 8, set_configuration = 9, get_interface = 10,
-                         set_interface = 11, synch_frame = 12;
+                         set_descriptor = 7, get_configuration = 8, set_configuration = 9, get_interface = 10, set_interface = 11,
+                         synch_frame = 12;
 // HID class requests (HID 1.11, 7.2).
 inline constexpr uint8_t hid_get_report = 0x01, hid_get_idle = 0x02, hid_get_protocol = 0x03, hid_set_report = 0x09,
                          hid_set_idle = 0x0A, hid_set_protocol = 0x0B;
 }  // namespace request
 
 namespace descriptor {
-inline constexpr uint8_t device = 1, configuration = 2, string = 3, interface = 4, endpoint = 5,
-                         device_qualifier = 6, other_speed_configuration = 7, hid = 0x21, hid_report = 0x22;
+inline constexpr uint8_t device = 1, configuration = 2, string = 3, interface = 4, endpoint = 5, device_qualifier = 6,
+                         other_speed_configuration = 7, hid = 0x21, hid_report = 0x22;
 }
 
 namespace feature {

@@ -72,10 +72,8 @@ ControlAnswer get_descriptor(const SetupPacket& s) {
   uint8_t* out = g_device.control;
   const size_t capacity = sizeof g_device.control;
   switch (type) {
-    case descriptor::device:
-      return index == 0 ? answer_bytes(device_descriptor(g_device.identity, out, capacity)) : kStall;
-    case descriptor::configuration:
-      return index == 0 ? answer_bytes(configuration_descriptor(out, capacity)) : kStall;
+    case descriptor::device: return index == 0 ? answer_bytes(device_descriptor(g_device.identity, out, capacity)) : kStall;
+    case descriptor::configuration: return index == 0 ? answer_bytes(configuration_descriptor(out, capacity)) : kStall;
     case descriptor::string:
       // The language id in wIndex is not checked: there is one language, and hosts vary.
       return answer_bytes(string_descriptor(g_device.identity, index, out, capacity));
@@ -95,8 +93,7 @@ ControlAnswer device_request(const SetupPacket& s) {
       g_device.pending_address = static_cast<uint8_t>(s.value);
       g_device.address_pending = true;
       return kNoData;
-    case request::get_descriptor:
-      return is_in(s) ? get_descriptor(s) : kStall;
+    case request::get_descriptor: return is_in(s) ? get_descriptor(s) : kStall;
     case request::get_configuration:
       if (!is_in(s) || s.value != 0 || s.index != 0) return kStall;
       g_device.control[0] = g_device.configured ? kConfigurationValue : 0;
@@ -104,8 +101,7 @@ ControlAnswer device_request(const SetupPacket& s) {
     case request::set_configuration:
       if (is_in(s) || s.index != 0 || s.length != 0 || s.value > 0xFF) return kStall;
       return set_configuration(static_cast<uint8_t>(s.value));
-    default:
-      return kStall;  // no remote wakeup or test mode to set, no descriptors to write
+    default: return kStall;  // no remote wakeup or test mode to set, no descriptors to write
   }
 }
 
@@ -113,8 +109,7 @@ ControlAnswer interface_request(const SetupPacket& s) {
   const uint16_t interface = s.index;  // the high byte must be 0
   if (interface >= kInterfaceCount) return kStall;
   switch (s.request) {
-    case request::get_status:
-      return is_in(s) && g_device.configured && s.value == 0 ? answer_status(0) : kStall;
+    case request::get_status: return is_in(s) && g_device.configured && s.value == 0 ? answer_status(0) : kStall;
     case request::get_interface:
       if (!is_in(s) || !g_device.configured || s.value != 0) return kStall;
       g_device.control[0] = 0;  // the only alternate setting
@@ -131,14 +126,11 @@ ControlAnswer interface_request(const SetupPacket& s) {
     case request::get_descriptor: {
       if (!is_in(s) || interface != config::kHidInterface || (s.value & 0xFF) != 0) return kStall;
       const uint8_t type = static_cast<uint8_t>(s.value >> 8);
-      if (type == descriptor::hid)
-        return answer_bytes(hid_descriptor(g_device.control, sizeof g_device.control));
-      if (type == descriptor::hid_report)
-        return answer_bytes(hid_report_descriptor(g_device.control, sizeof g_device.control));
+      if (type == descriptor::hid) return answer_bytes(hid_descriptor(g_device.control, sizeof g_device.control));
+      if (type == descriptor::hid_report) return answer_bytes(hid_report_descriptor(g_device.control, sizeof g_device.control));
       return kStall;
     }
-    default:
-      return kStall;
+    default: return kStall;
   }
 }
 
@@ -157,15 +149,12 @@ ControlAnswer endpoint_request(const SetupPacket& s) {
       if (ep0) return s.request == request::clear_feature ? kNoData : kStall;  // EP0 stalls only per request
       const uint8_t e = static_cast<uint8_t>(address);
       const bool halt = s.request == request::set_feature;
-      if (halt)
-        dcd_edpt_stall(e);
-      else
-        dcd_edpt_clear_stall(e);  // also resets the toggle when it was not halted
+      if (halt) dcd_edpt_stall(e);
+      else dcd_edpt_clear_stall(e);  // also resets the toggle when it was not halted
       g_device.halted[slot] = halt;
       return kNoData;
     }
-    default:
-      return kStall;
+    default: return kStall;
   }
 }
 
@@ -255,12 +244,8 @@ bool usbd_xfer(uint8_t endpoint, uint8_t* buffer, uint16_t length) {
 
 void usbd_event(const DcdEvent& event) {
   switch (event.type) {
-    case DcdEventType::bus_reset:
-      on_bus_reset();
-      return;
-    case DcdEventType::setup_received:
-      on_setup(event.setup);
-      return;
+    case DcdEventType::bus_reset: on_bus_reset(); return;
+    case DcdEventType::setup_received: on_setup(event.setup); return;
     case DcdEventType::xfer_complete:
       if (endpoint_number(event.endpoint) == 0) return on_ep0_complete(event.endpoint);
       if (!g_device.configured) return;  // a completion from before a reset or deconfiguration

@@ -21,8 +21,8 @@ bool BakeReport::reuse_solve_of(const nlohmann::json& previous) {
 }
 
 nlohmann::json BakeReport::to_json() const {
-  nlohmann::json j{{"scene", scene},     {"quality", quality}, {"form_factors", form_factors}, {"target", target},
-                   {"solve", solve},     {"link", link},       {"display", display}};
+  nlohmann::json j{{"scene", scene}, {"quality", quality}, {"form_factors", form_factors}, {"target", target}, {"solve", solve},
+                   {"link", link},   {"display", display}};
   j["form_factors"]["quantisation"] = quantisation;
   j.update(stages.to_json());
   return j;

@@ -23,7 +23,8 @@ std::optional<BakeState> read_bake_state(const std::filesystem::path& dir) {
     BakeState s;
     s.geometry_key = std::stoull(j.at("geometry_key").get<std::string>(), nullptr, 16);
     s.solve_key = std::stoull(j.at("solve_key").get<std::string>(), nullptr, 16);
-    for (const auto& b : j.at("radiosity")) s.radiosity.emplace_back(b.at(0).get<double>(), b.at(1).get<double>(), b.at(2).get<double>());
+    for (const auto& b : j.at("radiosity"))
+      s.radiosity.emplace_back(b.at(0).get<double>(), b.at(1).get<double>(), b.at(2).get<double>());
     s.report = j.at("report");
     return s;
   } catch (const std::exception&) {
@@ -33,7 +34,9 @@ std::optional<BakeState> read_bake_state(const std::filesystem::path& dir) {
 
 void write_bake_state(const std::filesystem::path& dir, const BakeState& s) {
   std::filesystem::create_directories(dir / ".radbake");
-  nlohmann::json j{{"version", kStateVersion}, {"geometry_key", hex16(s.geometry_key)}, {"solve_key", hex16(s.solve_key)},
+  nlohmann::json j{{"version", kStateVersion},
+                   {"geometry_key", hex16(s.geometry_key)},
+                   {"solve_key", hex16(s.solve_key)},
                    {"report", s.report}};
   nlohmann::json& b = j["radiosity"] = nlohmann::json::array();
   for (const glm::dvec3& v : s.radiosity) b.push_back({v.x, v.y, v.z});

@@ -33,7 +33,9 @@ std::vector<glm::dvec3> solve_afresh(const MeshedBake& b, std::unique_ptr<Reside
                                      std::vector<std::string>& warnings) {
   const BakeOptions& o = b.options;
   const auto progress = [&o](const char* stage) {
-    return [&o, stage](double f) { if (o.progress) o.progress(stage, f); };
+    return [&o, stage](double f) {
+      if (o.progress) o.progress(stage, f);
+    };
   };
   const scene::PatchMesh& mesh = b.meshed.mesh;
   const FormFactorStageResult ff = run_form_factor_stage(mesh, b.meshed.form_factor_scene,
@@ -75,7 +77,8 @@ std::vector<glm::dvec3> solve_afresh(const MeshedBake& b, std::unique_ptr<Reside
   report.target = s.target;
   report.solve = s.solve;
   report.link = s.link;
-  report.stages.add("solve", true, seconds_since(start), s.form_factors_kept ? "materials only: form factors kept on the target" : "");
+  report.stages.add("solve", true, seconds_since(start),
+                    s.form_factors_kept ? "materials only: form factors kept on the target" : "");
   return patch_radiosity(b.scene, mesh, solved, q.channel_count, s.radiosity);
 }
 

@@ -45,7 +45,7 @@ double bake_exposure(const scene::Scene& scene, const scene::PatchMesh& mesh, co
 }  // namespace
 
 DisplayReport write_display(const std::filesystem::path& dir, const scene::Scene& scene, const scene::PatchMesh& mesh,
-                             const std::vector<glm::dvec3>& radiosity, const DisplayOptions& options) {
+                            const std::vector<glm::dvec3>& radiosity, const DisplayOptions& options) {
   // The camera first: a bad one is the user's mistake and should fail before any work.
   const std::vector<render::ViewTriangle> triangles = render::view_triangles(scene, mesh);
   const double aspect = static_cast<double>(options.view_width) / options.view_height;
@@ -96,17 +96,17 @@ DisplayReport write_display(const std::filesystem::path& dir, const scene::Scene
 
 void to_json(nlohmann::json& j, const DisplayReport& r) {
   j = {{"files", r.files},
-      {"tone_map", {{"exposure", r.exposure}, {"curve", "clamp"}, {"text", r.tone_map_text}}},
-      {"camera", {{"source", r.camera_source}, {"value", r.camera}}},
-      {"view", {{"width", r.view_width}, {"height", r.view_height}}},
-      {"lightmap",
-       {{"width", r.lightmap_width},
-        {"height", r.lightmap_height},
-        {"charts", r.charts},
-        {"texels_per_unit", r.texels_per_unit},
-        {"patches_without_texel", r.patches_without_texel},
-        {"shading", "smooth (vertex radiosity interpolated in each patch), edges dilated"},
-        {"uv", "TEXCOORD_1 in scene.glb; origin top left, v down"}}}};
+       {"tone_map", {{"exposure", r.exposure}, {"curve", "clamp"}, {"text", r.tone_map_text}}},
+       {"camera", {{"source", r.camera_source}, {"value", r.camera}}},
+       {"view", {{"width", r.view_width}, {"height", r.view_height}}},
+       {"lightmap",
+        {{"width", r.lightmap_width},
+         {"height", r.lightmap_height},
+         {"charts", r.charts},
+         {"texels_per_unit", r.texels_per_unit},
+         {"patches_without_texel", r.patches_without_texel},
+         {"shading", "smooth (vertex radiosity interpolated in each patch), edges dilated"},
+         {"uv", "TEXCOORD_1 in scene.glb; origin top left, v down"}}}};
 }
 
 }  // namespace radbake::bake

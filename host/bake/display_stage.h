@@ -17,8 +17,8 @@
 namespace radbake::bake {
 
 struct DisplayOptions {
-  std::optional<std::string> camera;      // "eye,target,up,fov"; else the scene's, else a default view
-  double lightmap_texels_per_patch = 4;   // across one patch edge
+  std::optional<std::string> camera;     // "eye,target,up,fov"; else the scene's, else a default view
+  double lightmap_texels_per_patch = 4;  // across one patch edge
   int view_width = 768, view_height = 768;
 };
 
@@ -39,6 +39,6 @@ void to_json(nlohmann::json& j, const DisplayReport& r);
 // Writes into `dir` (a staging folder). Throws std::invalid_argument for a bad camera (unparseable,
 // inside a wall), std::runtime_error for a file that cannot be written.
 DisplayReport write_display(const std::filesystem::path& dir, const scene::Scene& scene, const scene::PatchMesh& mesh,
-                             const std::vector<glm::dvec3>& radiosity, const DisplayOptions& options);
+                            const std::vector<glm::dvec3>& radiosity, const DisplayOptions& options);
 
 }  // namespace radbake::bake

@@ -66,8 +66,8 @@ FormFactorReport form_factor_report(const FormFactorStageResult& r, const FormFa
 }
 
 void to_json(nlohmann::json& j, const FormFactorReport& r) {
-  j = {{"method", r.method}, {"parameters", r.parameters}, {"key", hex16(r.key)},
-       {"cache", to_string(r.cache)}, {"rays", r.rays}, {"pairs", r.pairs}};
+  j = {{"method", r.method}, {"parameters", r.parameters}, {"key", hex16(r.key)}, {"cache", to_string(r.cache)}, {"rays", r.rays},
+       {"pairs", r.pairs}};
   j.update(matrix_stats_json(r.stats));
 }
 
@@ -96,7 +96,8 @@ CullReport cull_report(const CullResult& cull, const scene::Scene& scene) {
 
 void to_json(nlohmann::json& j, const CullReport& r) {
   nlohmann::json surfaces = nlohmann::json::array();
-  for (const CulledSurfaceReport& s : r.by_surface) surfaces.push_back({{"surface", s.name}, {"patches", s.patches}, {"area", s.area}});
+  for (const CulledSurfaceReport& s : r.by_surface)
+    surfaces.push_back({{"surface", s.name}, {"patches", s.patches}, {"area", s.area}});
   j = {{"patches", r.patches},
        {"area", r.area},
        {"reason", "see no other patch: nothing can light them and nothing sees them"},

@@ -29,8 +29,8 @@ const char* to_string(CacheOutcome outcome);  // "off", "hit", "miss", as the re
 
 struct FormFactorStageOptions {
   FormFactorMethod method;
-  bool use_cache = true;              // false: compute afresh and do not store
-  std::filesystem::path cache_dir;    // empty: FormFactorCache::default_directory()
+  bool use_cache = true;            // false: compute afresh and do not store
+  std::filesystem::path cache_dir;  // empty: FormFactorCache::default_directory()
   // The bench's double-precision reference solves every patch (its figures predate culling), and
   // skips the cull's copy of the matrix.
   bool cull = true;
@@ -42,7 +42,7 @@ struct FormFactorStageResult {
   std::string method_key;   // form_factor_method_key(method): the method and the parameters that change the numbers
   std::uint64_t key = 0;    // the cache key (form_factor_stage_key)
   CacheOutcome cache = CacheOutcome::off;
-  FormFactorRunStats run;   // zero on a cache hit: nothing ran
+  FormFactorRunStats run;  // zero on a cache hit: nothing ran
   MatrixStats stats;
   std::optional<CullResult> cull;  // when options.cull
   double seconds = 0;              // cache, computation, store and stats; not the cull

@@ -29,8 +29,8 @@ struct QuantisationReport {
 };
 // Its fields are report.json's keys: one list for writing and reading back.
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(QuantisationReport, bits, max_column_energy_error, zeroed_form_factors, zero_fraction,
-                                   energy_error_fraction, energy_error_abs_fraction, zeroed_energy_fraction,
-                                   zeroed_emitters, zeroed_emission_fraction, max_row_sum, max_reflectance_error)
+                                   energy_error_fraction, energy_error_abs_fraction, zeroed_energy_fraction, zeroed_emitters,
+                                   zeroed_emission_fraction, max_row_sum, max_reflectance_error)
 
 struct QuantiseStageResult {
   QuantisedScene quantised;

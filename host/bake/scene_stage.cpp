@@ -51,8 +51,8 @@ SceneReport scene_report(const std::filesystem::path& file, const LoadedScene& l
   r.channels = mesh.channel_count();
   r.warnings = loaded.warnings;
   for (int s : mesh.occluder_surfaces)
-    r.surfaces_dropped.push_back({scene.surfaces.at(static_cast<std::size_t>(s)).name,
-                                  "neither reflects nor emits: blocks light only, not solved"});
+    r.surfaces_dropped.push_back(
+        {scene.surfaces.at(static_cast<std::size_t>(s)).name, "neither reflects nor emits: blocks light only, not solved"});
   r.patches_solved = mesh.patches.size();
   return r;
 }
@@ -61,16 +61,16 @@ void to_json(nlohmann::json& j, const SceneReport& r) {
   nlohmann::json dropped = nlohmann::json::array();
   for (const DroppedSurface& d : r.surfaces_dropped) dropped.push_back({{"surface", d.surface}, {"reason", d.reason}});
   j = {{"file", r.file},
-      {"units", {{"metres_per_unit", r.metres_per_unit}, {"source", r.units_source}}},
-      {"surfaces", r.surfaces},
-      {"occluder_surfaces", r.occluder_surfaces},
-      {"occluder_faces", r.occluder_faces},
-      {"patch_size", r.patch_size},
-      {"patches", r.patches},
-      {"channels", r.channels},
-      {"warnings", r.warnings},
-      {"surfaces_dropped", dropped},
-      {"patches_solved", r.patches_solved}};
+       {"units", {{"metres_per_unit", r.metres_per_unit}, {"source", r.units_source}}},
+       {"surfaces", r.surfaces},
+       {"occluder_surfaces", r.occluder_surfaces},
+       {"occluder_faces", r.occluder_faces},
+       {"patch_size", r.patch_size},
+       {"patches", r.patches},
+       {"channels", r.channels},
+       {"warnings", r.warnings},
+       {"surfaces_dropped", dropped},
+       {"patches_solved", r.patches_solved}};
   if (r.culled) j["culled"] = *r.culled;
 }
 

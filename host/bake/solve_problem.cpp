@@ -49,7 +49,8 @@ std::vector<glm::dvec3> patch_radiosity(const scene::Scene& scene, const scene::
   for (const scene::Patch& patch : mesh.patches) out.push_back(patch_emission(scene, patch));
   for (std::size_t a = 0; a < solved.size(); ++a) {
     glm::dvec3& b = out.at(static_cast<std::size_t>(solved[a]));
-    for (int c = 0; c < 3; ++c) b[c] = radiosity[a * static_cast<std::size_t>(channels) + static_cast<std::size_t>(channels == 1 ? 0 : c)];
+    for (int c = 0; c < 3; ++c)
+      b[c] = radiosity[a * static_cast<std::size_t>(channels) + static_cast<std::size_t>(channels == 1 ? 0 : c)];
   }
   return out;
 }

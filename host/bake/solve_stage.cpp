@@ -25,14 +25,13 @@ TargetReport target_report(const TargetConnection& connection, const RemoteScene
 
 // What the target ran inside the session's solve polling.
 InstructionsReport instructions_report(const ShotInstructions& counted, int icount_shift) {
-  return {static_cast<std::uint64_t>(counted.total()), counted.median(), counted.per_shot.size(),
-          counted.ticks_per_instruction, "QEMU -icount shift=" + std::to_string(icount_shift) + ", SysTick"};
+  return {static_cast<std::uint64_t>(counted.total()), counted.median(), counted.per_shot.size(), counted.ticks_per_instruction,
+          "QEMU -icount shift=" + std::to_string(icount_shift) + ", SysTick"};
 }
 
 }  // namespace
 
-SolveStageResult run_solve_stage(std::unique_ptr<ResidentTarget>& resident, const SolveStageInput& in,
-                                 QuantisedScene quantised) {
+SolveStageResult run_solve_stage(std::unique_ptr<ResidentTarget>& resident, const SolveStageInput& in, QuantisedScene quantised) {
   if (!resident || resident->identity != in.identity) {
     resident = std::make_unique<ResidentTarget>();
     resident->identity = in.identity;
@@ -73,8 +72,8 @@ SolveStageResult run_solve_stage(std::unique_ptr<ResidentTarget>& resident, cons
     // Its QEMU ends to complete the counts, so the next bake starts another (also when the count fails).
     const std::unique_ptr<ResidentTarget> ended = std::move(resident);
     ended->scene.reset();
-    out.solve.instructions =
-        instructions_report(ended->connection->end_and_count(solution.report.shots), ended->connection->icount_shift());
+    out.solve.instructions = instructions_report(ended->connection->end_and_count(solution.report.shots),
+                                                 ended->connection->icount_shift());
   }
   out.radiosity = std::move(solution.radiosity);
   return out;

@@ -72,7 +72,7 @@ void to_json(nlohmann::json& j, const SolveReport& r);
 void from_json(const nlohmann::json& j, SolveReport& r);  // throws nlohmann::json::exception
 
 struct SolveStageResult {
-  std::vector<double> radiosity;  // [solved index · channels + channel], the scene's units
+  std::vector<double> radiosity;   // [solved index · channels + channel], the scene's units
   bool form_factors_kept = false;  // a material change on a resident target: PATCHES only
   TargetReport target;
   SolveReport solve;

@@ -15,7 +15,8 @@ BakedPoint bake_point(const std::filesystem::path& radbake_exe, const std::files
   for (const char* a : {"--out", out_dir.c_str(), "--quiet"}) command.emplace_back(a);
   const ProgramRun run = run_program(command, log);
   if (!run.ok())
-    throw std::runtime_error("the bake into " + out_dir.string() + " failed (" + run.describe() + "); its output is in " + log.string());
+    throw std::runtime_error("the bake into " + out_dir.string() + " failed (" + run.describe() + "); its output is in " +
+                             log.string());
 
   BakedPoint point;
   std::ifstream report(out_dir / "report.json");

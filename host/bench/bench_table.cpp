@@ -42,7 +42,8 @@ void write_bench_csv(std::ostream& out, std::span<const BenchRow> rows) {
   for (const BenchRow& r : rows) {
     const StageSeconds& s = r.seconds;
     out << cell(r.name) << ',' << cell(r.knob) << ',' << cell(r.value) << ',' << cell(r.preset) << ',' << r.patches;
-    for (double t : {s.load, s.mesh, s.form_factors, s.quantise, s.solve, s.display, s.total(), s.solution()}) out << ',' << general(t, 6);
+    for (double t : {s.load, s.mesh, s.form_factors, s.quantise, s.solve, s.display, s.total(), s.solution()})
+      out << ',' << general(t, 6);
     out << ',' << r.shots << ',' << cell(r.stop) << ',' << r.link_bytes << ',' << r.peak_rss_kib << ',' << cell(r.rss_scope);
     for (double e : {r.error.surface_rms, r.error.surface_max, r.error.patch_rms, r.error.patch_max}) out << ',' << general(e, 6);
     out << ',' << optional_general(r.view.has_value(), r.view ? r.view->rms : 0, 6) << ','
@@ -56,18 +57,17 @@ void write_bench_csv(std::ostream& out, std::span<const BenchRow> rows) {
 void write_bench_markdown(std::ostream& out, std::span<const BenchRow> rows) {
   out << "| point | knob | value | patches | form factors s | solve s | solution s | total s | shots | link bytes | peak MiB "
          "| surface RMS | surface max | patch RMS | patch max | view RMS | view p99 | target instructions | front |\n"
-         "| --- | --- | --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | :---: |\n";
+         "| --- | --- | --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | "
+         "---: | :---: |\n";
   for (const BenchRow& r : rows) {
-    out << "| " << (r.preset.empty() ? r.name : "**" + r.name + "**") << " | " << r.knob << " | " << r.value << " | "
-        << r.patches << " | " << fixed(r.seconds.form_factors, 3) << " | " << fixed(r.seconds.solve, 3) << " | "
-        << fixed(r.seconds.solution(), 3) << " | " << fixed(r.seconds.total(), 3) << " | " << r.shots << " | " << r.link_bytes << " | "
-        << fixed(static_cast<double>(r.peak_rss_kib) / 1024.0, 1) << (r.rss_scope == "point" ? "" : "†") << " | "
-        << general(r.error.surface_rms, 3) << " | " << general(r.error.surface_max, 3) << " | "
-        << general(r.error.patch_rms, 3) << " | " << general(r.error.patch_max, 3) << " | "
-        << optional_general(r.view.has_value(), r.view ? r.view->rms : 0, 3) << " | "
-        << optional_general(r.view.has_value(), r.view ? r.view->p99 : 0, 3) << " | "
-        << (r.instructions ? std::to_string(r.instructions->total) : std::string()) << " | " << (r.on_front ? "●" : "")
-        << " |\n";
+    out << "| " << (r.preset.empty() ? r.name : "**" + r.name + "**") << " | " << r.knob << " | " << r.value << " | " << r.patches
+        << " | " << fixed(r.seconds.form_factors, 3) << " | " << fixed(r.seconds.solve, 3) << " | "
+        << fixed(r.seconds.solution(), 3) << " | " << fixed(r.seconds.total(), 3) << " | " << r.shots << " | " << r.link_bytes
+        << " | " << fixed(static_cast<double>(r.peak_rss_kib) / 1024.0, 1) << (r.rss_scope == "point" ? "" : "†") << " | "
+        << general(r.error.surface_rms, 3) << " | " << general(r.error.surface_max, 3) << " | " << general(r.error.patch_rms, 3)
+        << " | " << general(r.error.patch_max, 3) << " | " << optional_general(r.view.has_value(), r.view ? r.view->rms : 0, 3)
+        << " | " << optional_general(r.view.has_value(), r.view ? r.view->p99 : 0, 3) << " | "
+        << (r.instructions ? std::to_string(r.instructions->total) : std::string()) << " | " << (r.on_front ? "●" : "") << " |\n";
   }
   out << "\n† peak of the bench process (the point ran in it), not of the point alone.\n";
 }

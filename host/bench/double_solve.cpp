@@ -52,8 +52,8 @@ DoubleSolve solve_in_double(const std::filesystem::path& scene_path, const Doubl
   const ReferenceResult r = make_reference_solver(spec.solver)->solve(problem, options);
   out.seconds.solve = seconds_since(start);
   if (!r.converged)
-    throw std::runtime_error(scene_path.string() + ": the " + spec.solver + " solve did not reach " + std::to_string(spec.tolerance) +
-                             " in " + std::to_string(r.row_ops) + " row operations");
+    throw std::runtime_error(scene_path.string() + ": the " + spec.solver + " solve did not reach " +
+                             std::to_string(spec.tolerance) + " in " + std::to_string(r.row_ops) + " row operations");
   out.row_ops = r.row_ops;
   out.converged = r.converged;
   out.radiosity = bake::patch_radiosity(scene, mesh, solved, problem.channel_count, r.radiosity);

@@ -32,7 +32,7 @@ struct DoubleSolve {
   scene::Scene scene;
   scene::PatchMesh mesh;
   std::vector<glm::dvec3> radiosity;  // per patch of mesh
-  StageSeconds seconds;  // load, mesh, form_factors, solve
+  StageSeconds seconds;               // load, mesh, form_factors, solve
   std::int64_t row_ops = 0;
   bool converged = false;
   double extent = 0;  // the scene's, for patch sizes relative to it

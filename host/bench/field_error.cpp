@@ -63,7 +63,8 @@ FieldError field_error(const PatchField& field, const PatchField& reference) {
   for (const auto& [surface, ref] : reference_means) {
     const auto it = means.find(surface);
     if (it == means.end())
-      throw std::invalid_argument("field error: surface " + std::to_string(surface) + " of the reference has no patch in the field");
+      throw std::invalid_argument("field error: surface " + std::to_string(surface) +
+                                  " of the reference has no patch in the field");
     surfaces.add(it->second.mean(), ref.mean(), negligible, 1);
   }
 

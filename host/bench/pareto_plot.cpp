@@ -43,7 +43,8 @@ void write_pareto_plot(const std::filesystem::path& dir, std::span<const BenchRo
   std::vector<const BenchRow*> front;
   for (const BenchRow& r : rows)
     if (r.on_front) front.push_back(&r);
-  std::sort(front.begin(), front.end(), [](const BenchRow* a, const BenchRow* b) { return a->seconds.solution() < b->seconds.solution(); });
+  std::sort(front.begin(), front.end(),
+            [](const BenchRow* a, const BenchRow* b) { return a->seconds.solution() < b->seconds.solution(); });
   const auto line = [](std::ostream& s, const BenchRow& r) {
     s << r.seconds.solution() << ' ' << std::max(r.trade_error(), kPlotFloor) << ' ' << quoted(r.name) << '\n';
   };

@@ -1,6 +1,6 @@
-// bench.png: the view's RMS error (BenchRow::trade_error) against solution time (bench_row.h), every point, the Pareto front as a line, the presets
-// labelled. Drawn by gnuplot (Debian gnuplot-nox) from a script and data file written beside it
-// (bench.gp, bench-plot.dat), so the plot can be re-drawn or restyled by hand.
+// bench.png: the view's RMS error (BenchRow::trade_error) against solution time (bench_row.h), every point, the Pareto front as a
+// line, the presets labelled. Drawn by gnuplot (Debian gnuplot-nox) from a script and data file written beside it (bench.gp,
+// bench-plot.dat), so the plot can be re-drawn or restyled by hand.
 #pragma once
 
 #include <filesystem>

@@ -37,7 +37,9 @@ PatchField read_patch_field(const std::filesystem::path& patches_csv) {
     if (static_cast<int>(v.size()) != kColumns)
       throw std::runtime_error(patches_csv.string() + ":" + std::to_string(number) + ": " + std::to_string(v.size()) +
                                " columns, expected " + std::to_string(kColumns));
-    field.push_back({static_cast<int>(v[kSurface]), v[kArea], {v[kCentroid], v[kCentroid + 1], v[kCentroid + 2]},
+    field.push_back({static_cast<int>(v[kSurface]),
+                     v[kArea],
+                     {v[kCentroid], v[kCentroid + 1], v[kCentroid + 2]},
                      {v[kRadiosity], v[kRadiosity + 1], v[kRadiosity + 2]}});
   }
   return field;

@@ -53,9 +53,7 @@ Sweep make_sweep(bool quick) {
     // Coarse everywhere: the box has tens of patches, every point takes well under a second.
     s.reference.patches_per_extent = 8;
     s.reference.form_factors = most_accurate_method(4);
-    s.points = {preset_point("normal"),
-                knob_point("bits", "--ff-bits", "8"),
-                knob_point("mode", "--mode", "streaming"),
+    s.points = {preset_point("normal"), knob_point("bits", "--ff-bits", "8"), knob_point("mode", "--mode", "streaming"),
                 double_solver_point()};
     for (SweepPoint& p : s.points) p.patches_per_extent = 4;
     return s;
@@ -92,7 +90,8 @@ Sweep make_sweep(bool quick) {
   s.points.push_back(double_solver_point());
   // The solve on a Cortex-M3 under QEMU, its instructions counted: extent/4 (153 patches on the
   // Cornell box) is resident in the M3's 56 KiB arena and takes about 8 s at QEMU's UART speed.
-  SweepPoint m3 = point("target-qemu-m3", "target", "qemu:m3, extent/4", {"--quality", "normal", "--target", "qemu:m3", "--count-instructions"});
+  SweepPoint m3 = point("target-qemu-m3", "target", "qemu:m3, extent/4",
+                        {"--quality", "normal", "--target", "qemu:m3", "--count-instructions"});
   m3.patches_per_extent = 4;
   m3.qemu_board = "m3";
   s.points.push_back(m3);

@@ -11,10 +11,10 @@
 namespace radbake::bench {
 
 struct SweepPoint {
-  std::string name;   // unique, used as the point's folder name: letters, digits, '-', '.'
-  std::string knob;   // which knob this point moves: "preset", "method", "patch size", "bits", ...
-  std::string value;  // the knob's value here, as the table shows it
-  std::string preset; // "draft", "normal" or "high" when the point is that preset, else empty
+  std::string name;    // unique, used as the point's folder name: letters, digits, '-', '.'
+  std::string knob;    // which knob this point moves: "preset", "method", "patch size", "bits", ...
+  std::string value;   // the knob's value here, as the table shows it
+  std::string preset;  // "draft", "normal" or "high" when the point is that preset, else empty
   // Arguments of `radbake bake` after SCENE (no --out, --quiet or cache options: the bench adds them).
   std::vector<std::string> bake_args;
   // Solve in double precision on the host (reference/) instead of on the target: the bake's mesh
@@ -32,7 +32,7 @@ struct SweepPoint {
 struct ReferenceSpec {
   double patches_per_extent = 32;  // finer than any point
   FormFactorMethod form_factors;
-  double tolerance = 1e-12;        // relative residual of the Gauss–Seidel solve
+  double tolerance = 1e-12;  // relative residual of the Gauss–Seidel solve
 };
 
 struct Sweep {

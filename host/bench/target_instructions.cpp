@@ -8,7 +8,8 @@ std::optional<TargetInstructions> read_target_instructions(const nlohmann::json&
   if (!report.contains("solve") || !report["solve"].contains("instructions")) return std::nullopt;
   const nlohmann::json& j = report["solve"]["instructions"];
   const auto field = [&](const char* key) -> const nlohmann::json& {
-    if (!j.is_object() || !j.contains(key)) throw std::runtime_error(std::string("report.json: solve.instructions has no '") + key + "'");
+    if (!j.is_object() || !j.contains(key))
+      throw std::runtime_error(std::string("report.json: solve.instructions has no '") + key + "'");
     return j[key];
   };
   const auto number = [&](const char* key, bool whole) {

@@ -11,11 +11,11 @@
 namespace radbake::bench {
 
 struct TargetInstructions {
-  std::uint64_t total = 0;            // over the whole solve
-  double per_shot_median = 0;         // median over the shots counted
+  std::uint64_t total = 0;     // over the whole solve
+  double per_shot_median = 0;  // median over the shots counted
   std::uint64_t shots_counted = 0;
-  double ticks_per_instruction = 0;   // the counter's scale (SysTick ticks under -icount)
-  std::string method;                 // how they were counted, as the bake states it
+  double ticks_per_instruction = 0;  // the counter's scale (SysTick ticks under -icount)
+  std::string method;                // how they were counted, as the bake states it
 };
 
 // Absent when the report has no solve.instructions (the bake did not count). Throws

@@ -17,11 +17,13 @@ const RenderedView& ViewComparison::reference_view(const render::ViewCamera& cam
   const std::string key = render::to_string(camera) + " " + std::to_string(width) + "x" + std::to_string(height);
   auto found = views_.find(key);
   if (found == views_.end())
-    found = views_.emplace(key, render_field_view(reference_.scene, reference_.mesh, reference_.radiosity, camera, width, height)).first;
+    found = views_.emplace(key, render_field_view(reference_.scene, reference_.mesh, reference_.radiosity, camera, width, height))
+                .first;
   return found->second;
 }
 
-ViewDifference ViewComparison::compare(const image::LinearImage& view, const render::ViewCamera& camera, const std::filesystem::path& dir) {
+ViewDifference ViewComparison::compare(const image::LinearImage& view, const render::ViewCamera& camera,
+                                       const std::filesystem::path& dir) {
   const RenderedView& ref = reference_view(camera, view.width, view.height);
   const ViewDifference d = view_difference(view, ref.image, ref.compared);
   std::filesystem::create_directories(dir);

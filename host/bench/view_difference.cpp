@@ -32,7 +32,9 @@ double compared_mean(const image::LinearImage& reference, const PixelMask& compa
         ++n;
       }
   const double mean = n ? sum / static_cast<double>(n) : 0;
-  if (!(mean > 0)) throw std::invalid_argument("view difference: the compared pixels of the reference are black (" + std::to_string(n) + " pixels)");
+  if (!(mean > 0))
+    throw std::invalid_argument("view difference: the compared pixels of the reference are black (" + std::to_string(n) +
+                                " pixels)");
   return mean;
 }
 
@@ -50,7 +52,8 @@ ViewDifference view_difference(const image::LinearImage& view, const image::Line
   std::vector<double> relative;
   for (int y = 0; y < reference.height; ++y)
     for (int x = 0; x < reference.width; ++x) {
-      if (!compared[static_cast<std::size_t>(y) * static_cast<std::size_t>(reference.width) + static_cast<std::size_t>(x)]) continue;
+      if (!compared[static_cast<std::size_t>(y) * static_cast<std::size_t>(reference.width) + static_cast<std::size_t>(x)])
+        continue;
       const double ref = luminance(reference.at(x, y));
       const double d = luminance(view.at(x, y)) - ref;
       squares += d * d;
@@ -66,14 +69,17 @@ ViewDifference view_difference(const image::LinearImage& view, const image::Line
   return out;
 }
 
-image::LinearImage difference_picture(const image::LinearImage& view, const image::LinearImage& reference, const PixelMask& compared) {
+image::LinearImage difference_picture(const image::LinearImage& view, const image::LinearImage& reference,
+                                      const PixelMask& compared) {
   check_shapes(view, reference, compared);
   const double mean = compared_mean(reference, compared);
   image::LinearImage picture(reference.width, reference.height);
   for (int y = 0; y < reference.height; ++y)
     for (int x = 0; x < reference.width; ++x) {
-      if (!compared[static_cast<std::size_t>(y) * static_cast<std::size_t>(reference.width) + static_cast<std::size_t>(x)]) continue;
-      const double s = std::clamp((luminance(view.at(x, y)) - luminance(reference.at(x, y))) / mean / kDifferencePictureRange, -1.0, 1.0);
+      if (!compared[static_cast<std::size_t>(y) * static_cast<std::size_t>(reference.width) + static_cast<std::size_t>(x)])
+        continue;
+      const double s = std::clamp((luminance(view.at(x, y)) - luminance(reference.at(x, y))) / mean / kDifferencePictureRange,
+                                  -1.0, 1.0);
       // Brighter: take blue and green away (towards red); darker: take red and green away.
       const float fade = static_cast<float>(1 - std::abs(s));
       picture.set(x, y, s >= 0 ? glm::vec3{1.0f, fade, fade} : glm::vec3{fade, fade, 1.0f});

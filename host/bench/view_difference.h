@@ -45,6 +45,7 @@ ViewDifference view_difference(const image::LinearImage& view, const image::Line
 // point is brighter, towards blue where darker, full colour at ±kDifferencePictureRange; pixels not
 // compared are black. Linear values, to be written with exposure 1 and the clamp curve.
 inline constexpr double kDifferencePictureRange = 0.25;
-image::LinearImage difference_picture(const image::LinearImage& view, const image::LinearImage& reference, const PixelMask& compared);
+image::LinearImage difference_picture(const image::LinearImage& view, const image::LinearImage& reference,
+                                      const PixelMask& compared);
 
 }  // namespace radbake::bench

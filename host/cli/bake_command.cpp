@@ -40,8 +40,8 @@ std::string joined(const std::vector<std::string>& names) {
 
 void print_summary(const bake::BakeResult& r) {
   const bake::BakeReport& j = r.report;
-  std::printf("baked %s: %zu patches (%zu solved), %d channel%s\n", j.scene.file.c_str(), j.scene.patches,
-              j.scene.patches_solved, j.scene.channels, j.scene.channels == 1 ? "" : "s");
+  std::printf("baked %s: %zu patches (%zu solved), %d channel%s\n", j.scene.file.c_str(), j.scene.patches, j.scene.patches_solved,
+              j.scene.channels, j.scene.channels == 1 ? "" : "s");
   std::printf("solve on '%s' (%s): %u shots, %s, unshot %.3g of emitted, saturations %u\n", j.target.name.c_str(),
               j.target.mode.c_str(), j.solve.shots, j.solve.stop.c_str(), j.solve.unshot_fraction, j.solve.saturations);
   if (const auto& n = j.solve.instructions)
@@ -91,15 +91,19 @@ void add_bake_command(CLI::App& app) {
                 "Count the instructions the target runs in the solve (QEMU -icount) into report.json; needs a qemu: target");
   cmd->add_option("--emulator-profile", o->profile, "The emulator's memory: 16k, 64k or 264k (default)")
       ->check(CLI::IsMember({"16k", "64k", "264k"}));
-  cmd->add_option("--mode", o->mode, "auto (default), resident or streaming")->check(CLI::IsMember({"auto", "resident", "streaming"}));
-  cmd->add_option("--quality", o->quality, "Preset: draft, normal (default) or high")->check(CLI::IsMember({"draft", "normal", "high"}));
-  cmd->add_option("--patch-size", o->bake.patch_size, "Target patch size in scene units (default: the preset's share of the extent)")
+  cmd->add_option("--mode", o->mode, "auto (default), resident or streaming")
+      ->check(CLI::IsMember({"auto", "resident", "streaming"}));
+  cmd->add_option("--quality", o->quality, "Preset: draft, normal (default) or high")
+      ->check(CLI::IsMember({"draft", "normal", "high"}));
+  cmd->add_option("--patch-size", o->bake.patch_size,
+                  "Target patch size in scene units (default: the preset's share of the extent)")
       ->check(CLI::PositiveNumber);
   cmd->add_option("--tolerance", o->bake.tolerance, "Stop when this fraction of the emitted power is left unshot")
       ->check(CLI::Range(1e-12, 0.5));
   cmd->add_option("--max-shots", o->bake.max_shots, "Shot limit of the solve");
   cmd->add_option("--ff-method", o->bake.ff_method, form_factor_method_help())->check(CLI::IsMember(form_factor_method_names()));
-  cmd->add_option("--ff-samples", o->bake.ff_samples, "raycast: sample points per patch, a perfect square")->check(CLI::Range(1, 4096));
+  cmd->add_option("--ff-samples", o->bake.ff_samples, "raycast: sample points per patch, a perfect square")
+      ->check(CLI::Range(1, 4096));
   cmd->add_option("--ff-resolution", o->bake.ff_resolution, "hemicube: pixels across the top face")->check(CLI::Range(2, 4096));
   cmd->add_option("--ff-bits", o->bake.ff_bits, "Form-factor mantissa bits: 8, 12 or 16")->check(CLI::IsMember({8, 12, 16}));
   cmd->add_option("--camera", o->bake.camera, "View: eye,target,up,fov (9 coordinates and degrees), e.g. 0,1,4,0,1,0,0,1,0,40");

@@ -84,15 +84,18 @@ double patch_size_of(const bench::SweepPoint& p, double extent) {
 struct MeasuredPoint {
   BenchRow row;  // all but the errors
   bench::PatchField field;
-  fs::path dir;                                 // the point's folder
-  std::optional<nlohmann::json> report;         // a baked point's report.json
-  std::optional<bench::DoubleSolve> in_process; // the double solve's mesh and radiosity, for its view
+  fs::path dir;                                  // the point's folder
+  std::optional<nlohmann::json> report;          // a baked point's report.json
+  std::optional<bench::DoubleSolve> in_process;  // the double solve's mesh and radiosity, for its view
 };
 
 // The point solved in doubles on the host, with the normal preset's mesh, form factors and tolerance.
 MeasuredPoint double_point(const bench::SweepPoint& p, const fs::path& scene, double extent, const fs::path& points_dir) {
   const bake::BakeSettings normal = bake::preset(bake::Quality::normal);
-  MeasuredPoint m{row_of(p), {}, points_dir / p.name, std::nullopt,
+  MeasuredPoint m{row_of(p),
+                  {},
+                  points_dir / p.name,
+                  std::nullopt,
                   bench::solve_in_double(scene, {patch_size_of(p, extent), normal.form_factors, "southwell", normal.tolerance})};
   const bench::DoubleSolve& d = *m.in_process;
   m.field = d.field;
@@ -111,7 +114,8 @@ MeasuredPoint baked_point(const bench::SweepPoint& p, const fs::path& scene, dou
   args.emplace_back("--no-cache");  // form factors computed every time: their cost is what is measured
   const fs::path dir = points_dir / p.name;
   fs::remove_all(dir);  // a bake into a folder holding an earlier one would reuse its stages (the stage rule)
-  bench::BakedPoint baked = bench::bake_point(fs::read_symlink("/proc/self/exe"), scene, args, dir, points_dir / (p.name + ".log"));
+  bench::BakedPoint baked = bench::bake_point(fs::read_symlink("/proc/self/exe"), scene, args, dir,
+                                              points_dir / (p.name + ".log"));
   const nlohmann::json& r = baked.report;
   MeasuredPoint m{row_of(p), std::move(baked.field), dir, r, std::nullopt};
   m.row.patches = r.at("scene").at("patches");
@@ -135,8 +139,9 @@ BenchRow compared(MeasuredPoint& m, const bench::PatchField& reference, bench::V
     const render::ViewCamera camera = views.default_camera();
     const bake::DisplayOptions display;
     const bench::DoubleSolve& d = *m.in_process;
-    m.row.view = views.compare(bench::render_field_view(d.scene, d.mesh, d.radiosity, camera, display.view_width, display.view_height).image,
-                               camera, m.dir);
+    m.row.view = views.compare(
+        bench::render_field_view(d.scene, d.mesh, d.radiosity, camera, display.view_width, display.view_height).image, camera,
+        m.dir);
   }
   return m.row;
 }
@@ -154,8 +159,8 @@ std::string qemu_point_unavailable(const bench::SweepPoint& p) {
 // The point measured `repeat` times, keeping the fastest run: on a shared machine the other load
 // only ever adds time, so the least is the nearest to the point's own cost (every other figure is
 // the same run to run: the bake is deterministic).
-std::optional<MeasuredPoint> measured_point(const bench::SweepPoint& p, const fs::path& scene, double extent, const fs::path& points_dir,
-                                            int repeat, const std::string& label) {
+std::optional<MeasuredPoint> measured_point(const bench::SweepPoint& p, const fs::path& scene, double extent,
+                                            const fs::path& points_dir, int repeat, const std::string& label) {
   if (const std::string why = qemu_point_unavailable(p); !why.empty()) {
     std::fprintf(stderr, "%s %-24s skipped: %s\n", label.c_str(), p.name.c_str(), why.c_str());
     return std::nullopt;
@@ -172,7 +177,8 @@ std::optional<MeasuredPoint> measured_point(const bench::SweepPoint& p, const fs
     }
   }
   // A repeated bake leaves the last run's folder; its figures are the same but for time.
-  std::fprintf(stderr, "%s %-24s %5d patches %8.3f s\n", label.c_str(), p.name.c_str(), best->row.patches, best->row.seconds.solution());
+  std::fprintf(stderr, "%s %-24s %5d patches %8.3f s\n", label.c_str(), p.name.c_str(), best->row.patches,
+               best->row.seconds.solution());
   return best;
 }
 
@@ -188,15 +194,17 @@ int run_bench(const BenchCommandOptions& o) {
     for (std::size_t k = 0; k < sweep.points.size(); ++k) {
       if (sweep.points[k].double_solver != in_process) continue;
       const std::string label = "[" + std::to_string(k + 1) + "/" + std::to_string(sweep.points.size()) + "]";
-      if (auto m = measured_point(sweep.points[k], o.scene, extent, o.out / "points", o.repeat, label)) measured.emplace_back(k, std::move(*m));
+      if (auto m = measured_point(sweep.points[k], o.scene, extent, o.out / "points", o.repeat, label))
+        measured.emplace_back(k, std::move(*m));
     }
   std::sort(measured.begin(), measured.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
 
   const bench::ReferenceSpec& ref = sweep.reference;
-  std::fprintf(stderr, "reference: %s, %d samples, patch size %.4g (extent/%g), gauss-seidel to %g ...\n", ref.form_factors.name.c_str(),
-               ref.form_factors.samples, extent / ref.patches_per_extent, ref.patches_per_extent, ref.tolerance);
-  const bench::DoubleSolve reference =
-      bench::solve_in_double(o.scene, {extent / ref.patches_per_extent, ref.form_factors, "gauss-seidel", ref.tolerance});
+  std::fprintf(stderr, "reference: %s, %d samples, patch size %.4g (extent/%g), gauss-seidel to %g ...\n",
+               ref.form_factors.name.c_str(), ref.form_factors.samples, extent / ref.patches_per_extent, ref.patches_per_extent,
+               ref.tolerance);
+  const bench::DoubleSolve reference = bench::solve_in_double(
+      o.scene, {extent / ref.patches_per_extent, ref.form_factors, "gauss-seidel", ref.tolerance});
   std::fprintf(stderr, "reference: %zu patches, form factors %.2f s, solve %.2f s\n", reference.field.size(),
                reference.seconds.form_factors, reference.seconds.solve);
 
@@ -205,8 +213,8 @@ int run_bench(const BenchCommandOptions& o) {
   for (auto& [index, m] : measured) {
     rows.push_back(compared(m, reference.field, views));
     const BenchRow& r = rows.back();
-    std::fprintf(stderr, "%-24s patch RMS %.3g  surface RMS %.3g  view RMS %.3g  view p99 %.3g\n", r.name.c_str(), r.error.patch_rms,
-                 r.error.surface_rms, r.view->rms, r.view->p99);
+    std::fprintf(stderr, "%-24s patch RMS %.3g  surface RMS %.3g  view RMS %.3g  view p99 %.3g\n", r.name.c_str(),
+                 r.error.patch_rms, r.error.surface_rms, r.view->rms, r.view->p99);
   }
 
   std::vector<bench::TradePoint> trade;
@@ -217,8 +225,9 @@ int run_bench(const BenchCommandOptions& o) {
   write_file_atomically(o.out / "bench.csv", [&](std::ostream& s) { bench::write_bench_csv(s, rows); });
   write_file_atomically(o.out / "bench.md", [&](std::ostream& s) {
     s << "Sweep of " << o.scene.filename().string() << (o.quick ? " (quick)" : "")
-      << (o.repeat > 1 ? ", each point's time the fastest of " + std::to_string(o.repeat) + " bakes" : std::string()) << "; reference: " << ref.form_factors.name << ", "
-      << ref.form_factors.samples << " samples, " << reference.field.size() << " patches, Gauss–Seidel to " << ref.tolerance
+      << (o.repeat > 1 ? ", each point's time the fastest of " + std::to_string(o.repeat) + " bakes" : std::string())
+      << "; reference: " << ref.form_factors.name << ", " << ref.form_factors.samples << " samples, " << reference.field.size()
+      << " patches, Gauss–Seidel to " << ref.tolerance
       << ". Errors are relative to the reference: patch and surface as in bench/field_error.h, view as in "
          "bench/view_difference.h (linear luminance of view.exr against the reference's view from the same camera). "
          "Solution s: scene to radiosity, without the display stage. The front (●): no other point is both faster and "
@@ -227,7 +236,8 @@ int run_bench(const BenchCommandOptions& o) {
   });
   std::printf("wrote %s/bench.csv and bench.md (%zu points)\n", o.out.string().c_str(), rows.size());
   if (const auto gnuplot = bench::find_gnuplot()) {
-    bench::write_pareto_plot(o.out, rows, *gnuplot, "radbake bench: " + o.scene.filename().string() + (o.quick ? " (quick)" : ""));
+    bench::write_pareto_plot(o.out, rows, *gnuplot,
+                             "radbake bench: " + o.scene.filename().string() + (o.quick ? " (quick)" : ""));
     std::printf("wrote %s/bench.png\n", o.out.string().c_str());
   } else {
     std::printf("gnuplot is not installed (Debian: gnuplot-nox): bench.png not drawn\n");
@@ -239,9 +249,11 @@ int run_bench(const BenchCommandOptions& o) {
 
 void add_bench_command(CLI::App& app) {
   auto o = std::make_shared<BenchCommandOptions>();
-  CLI::App* cmd = app.add_subcommand("bench", "Measure error against time of the bake's knobs and presets, against a reference solve");
+  CLI::App* cmd = app.add_subcommand("bench",
+                                     "Measure error against time of the bake's knobs and presets, against a reference solve");
   cmd->add_option("SCENE", o->scene, "Scene file (OBJ+MTL, glTF, glb)")->required()->check(CLI::ExistingFile);
-  cmd->add_option("--out", o->out, "Output folder: bench.csv, bench.md, bench.png, and each point's bake under points/ (default: bench)");
+  cmd->add_option("--out", o->out,
+                  "Output folder: bench.csv, bench.md, bench.png, and each point's bake under points/ (default: bench)");
   cmd->add_flag("--quick", o->quick, "A tiny sweep on coarse patches (seconds; for CI)");
   cmd->add_option("--repeat", o->repeat, "Bake each point this many times and keep the fastest (default 1; on a loaded machine)")
       ->check(CLI::Range(1, 20));

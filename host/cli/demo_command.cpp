@@ -58,8 +58,10 @@ int run_demo(const DemoOptions& o) {
     nlohmann::json out;
     out["scene"] = {{"name", "built-in Cornell-coloured cube"}, {"patches", room.patch_count}, {"channels", 3}};
     out["target"] = {{"name", target.target_name}, {"arena_bytes", target.arena_bytes}, {"session", target.session}};
-    out["link"] = {{"bytes_sent", link.stats().bytes_sent}, {"bytes_received", link.stats().bytes_received},
-                   {"frames_sent", link.stats().frames_sent}, {"retransmits", link.stats().retransmits}};
+    out["link"] = {{"bytes_sent", link.stats().bytes_sent},
+                   {"bytes_received", link.stats().bytes_received},
+                   {"frames_sent", link.stats().frames_sent},
+                   {"retransmits", link.stats().retransmits}};
     out["solve"] = {{"shots", fixed.report.shots},
                     {"stop", fw::stop_reason_name(fixed.report.stop)},
                     {"unshot_fraction", fixed.unshot_fraction},
@@ -70,8 +72,7 @@ int run_demo(const DemoOptions& o) {
     std::printf("%s\n", out.dump(2).c_str());
     return 0;
   }
-  std::printf("radbake demo: the built-in Cornell-coloured cube, 6 patches, 3 channels, solved on '%s'\n\n",
-              target.target_name);
+  std::printf("radbake demo: the built-in Cornell-coloured cube, 6 patches, 3 channels, solved on '%s'\n\n", target.target_name);
   std::printf("%-16s %32s %32s\n", "face", "target, fixed point (R G B)", "host, direct double (R G B)");
   for (int f = 0; f < 6; ++f) {
     std::printf("%-16s", kFaceNames[f]);
@@ -81,14 +82,12 @@ int run_demo(const DemoOptions& o) {
     std::printf("\n");
   }
   std::printf("\nshots %u (%s), unshot %.3g of emitted, rounding residue %.3g, saturations %u\n", fixed.report.shots,
-              fw::stop_reason_name(fixed.report.stop), fixed.unshot_fraction, fixed.residue_fraction,
-              fixed.report.saturations);
+              fw::stop_reason_name(fixed.report.stop), fixed.unshot_fraction, fixed.residue_fraction, fixed.report.saturations);
   std::printf("largest relative difference, fixed point vs direct: %.3g\n", max_relative);
-  std::printf("link: %llu bytes sent, %llu received, %llu frames, %llu retransmits\n",
-              static_cast<unsigned long long>(link.stats().bytes_sent),
-              static_cast<unsigned long long>(link.stats().bytes_received),
-              static_cast<unsigned long long>(link.stats().frames_sent),
-              static_cast<unsigned long long>(link.stats().retransmits));
+  std::printf(
+      "link: %llu bytes sent, %llu received, %llu frames, %llu retransmits\n",
+      static_cast<unsigned long long>(link.stats().bytes_sent), static_cast<unsigned long long>(link.stats().bytes_received),
+      static_cast<unsigned long long>(link.stats().frames_sent), static_cast<unsigned long long>(link.stats().retransmits));
   return 0;
 }
 

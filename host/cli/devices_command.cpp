@@ -57,29 +57,35 @@ int run_devices(const DevicesOptions& o) {
   if (!o.json) {
     for (const auto& w : listing.warnings) std::fprintf(stderr, "radbake devices: warning: %s\n", w.c_str());
     if (listing.devices.empty())
-      std::printf("no radbake target found (looked for USB %s over usb, hid and serial); the emulator is always "
-                  "available as --target emulator\n", format_usb_id(radbake_usb_id).c_str());
+      std::printf(
+          "no radbake target found (looked for USB %s over usb, hid and serial); the emulator is always "
+          "available as --target emulator\n",
+          format_usb_id(radbake_usb_id).c_str());
   }
   for (const DeviceCandidate& d : listing.devices) {
     const Probe p = probe(d, o.timeout_ms);
     if (o.json) {
-      nlohmann::json j{{"transport", transport_name(d.transport)}, {"target", d.target}, {"path", d.path},
-                       {"serial", d.serial}, {"product", d.product}, {"answered", p.answered}};
+      nlohmann::json j{{"transport", transport_name(d.transport)},
+                       {"target", d.target},
+                       {"path", d.path},
+                       {"serial", d.serial},
+                       {"product", d.product},
+                       {"answered", p.answered}};
       if (p.answered)
-        j["firmware"] = {{"name", p.hello.target_name}, {"version", version_of(p.hello)},
-                         {"arena_bytes", p.hello.arena_bytes}, {"max_payload", p.hello.max_payload}};
-      else
-        j["problem"] = p.problem;
+        j["firmware"] = {{"name", p.hello.target_name},
+                         {"version", version_of(p.hello)},
+                         {"arena_bytes", p.hello.arena_bytes},
+                         {"max_payload", p.hello.max_payload}};
+      else j["problem"] = p.problem;
       out.push_back(j);
       continue;
     }
-    std::printf("%-7s %-32s %s %s\n", std::string(transport_name(d.transport)).c_str(), d.target.c_str(),
-                d.product.c_str(), d.serial.empty() ? "" : ("serial " + d.serial).c_str());
+    std::printf("%-7s %-32s %s %s\n", std::string(transport_name(d.transport)).c_str(), d.target.c_str(), d.product.c_str(),
+                d.serial.empty() ? "" : ("serial " + d.serial).c_str());
     if (p.answered)
       std::printf("        firmware '%s' %s, %u bytes for scenes, %u-byte frames\n", p.hello.target_name,
                   version_of(p.hello).c_str(), p.hello.arena_bytes, p.hello.max_payload);
-    else
-      std::printf("        cannot be used: %s\n", p.problem.c_str());
+    else std::printf("        cannot be used: %s\n", p.problem.c_str());
   }
   if (o.json) std::printf("%s\n", nlohmann::json{{"devices", out}, {"warnings", listing.warnings}}.dump(2).c_str());
   return 0;

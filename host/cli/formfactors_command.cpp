@@ -36,8 +36,7 @@ struct FormFactorsOptions {
   bool quiet = false;
 };
 
-void write_outputs(const FormFactorsOptions& o, const scene::PatchMesh& mesh, const FormFactorMatrix& f,
-                   const CullResult& cull) {
+void write_outputs(const FormFactorsOptions& o, const scene::PatchMesh& mesh, const FormFactorMatrix& f, const CullResult& cull) {
   const std::filesystem::path out = o.out;
   if (out.has_parent_path()) make_missing_folders(out.parent_path(), out);
   write_file_atomically(out, [&](std::ostream& s) {
@@ -52,9 +51,8 @@ void write_outputs(const FormFactorsOptions& o, const scene::PatchMesh& mesh, co
     s << "id,surface,area,cx,cy,cz,nx,ny,nz,culled\n" << std::setprecision(17);
     for (std::size_t k = 0; k < mesh.patches.size(); ++k) {
       const scene::Patch& p = mesh.patches[k];
-      s << k << ',' << p.surface << ',' << p.area << ',' << p.centroid.x << ',' << p.centroid.y << ',' << p.centroid.z
-        << ',' << p.normal.x << ',' << p.normal.y << ',' << p.normal.z << ',' << (cull.reduced_index[k] < 0 ? 1 : 0)
-        << '\n';
+      s << k << ',' << p.surface << ',' << p.area << ',' << p.centroid.x << ',' << p.centroid.y << ',' << p.centroid.z << ','
+        << p.normal.x << ',' << p.normal.y << ',' << p.normal.z << ',' << (cull.reduced_index[k] < 0 ? 1 : 0) << '\n';
     }
   });
 }
@@ -79,11 +77,9 @@ int run_formfactors(const FormFactorsOptions& o) {
 
   Progress progress("form factors", o.quiet || o.json);
   const bake::FormFactorStageResult ff = bake::run_form_factor_stage(
-      mesh, s,
-      {.method = o.method,
-       .use_cache = !o.no_cache,
-       .cache_dir = o.cache_dir,
-       .progress = [&](double done) { progress.update(done); }});
+      mesh, s, {.method = o.method, .use_cache = !o.no_cache, .cache_dir = o.cache_dir, .progress = [&](double done) {
+                  progress.update(done);
+                }});
   progress.done();
   if (!ff.not_cached.empty()) std::fprintf(stderr, "radbake formfactors: warning: not cached: %s\n", ff.not_cached.c_str());
   const FormFactorMatrix& f = ff.matrix;
@@ -106,11 +102,12 @@ int run_formfactors(const FormFactorsOptions& o) {
                  {"out", o.out}});
   if (o.json) std::printf("%s\n", report.dump(2).c_str());
   else
-    std::printf("%d patches, %s (cache %s): %.3f s; row sums %.6f..%.6f (mean %.6f), reciprocity error %.2g, %.1f%% zero; "
-                "culled %zu patches, area %.6g%s; wrote %s\n",
-                f.patch_count, o.method.name.c_str(), bake::to_string(ff.cache), ff.seconds, st.min_row_sum, st.max_row_sum,
-                st.mean_row_sum, st.max_reciprocity_error, 100 * st.zero_fraction, cull.culled.size(), cull.culled_area,
-                culled_text.c_str(), o.out.c_str());
+    std::printf(
+        "%d patches, %s (cache %s): %.3f s; row sums %.6f..%.6f (mean %.6f), reciprocity error %.2g, %.1f%% zero; "
+        "culled %zu patches, area %.6g%s; wrote %s\n",
+        f.patch_count, o.method.name.c_str(), bake::to_string(ff.cache), ff.seconds, st.min_row_sum, st.max_row_sum,
+        st.mean_row_sum, st.max_reciprocity_error, 100 * st.zero_fraction, cull.culled.size(), cull.culled_area,
+        culled_text.c_str(), o.out.c_str());
   return 0;
 }
 
@@ -121,7 +118,8 @@ void add_formfactors_command(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("formfactors", "Compute a scene's form factors and write them as CSV");
   cmd->add_option("SCENE", o->scene, "Scene file (OBJ+MTL, glTF, glb)")->required();
   cmd->add_option("--method", o->method.name, form_factor_method_help())->check(CLI::IsMember(form_factor_method_names()));
-  cmd->add_option("--resolution", o->method.resolution, "hemicube: pixels across the top face (even)")->check(CLI::Range(2, 4096));
+  cmd->add_option("--resolution", o->method.resolution, "hemicube: pixels across the top face (even)")
+      ->check(CLI::Range(2, 4096));
   cmd->add_option("--samples", o->method.samples,
                   "raycast, high: sample points per patch of a pair, a perfect square (4, 16, 64, ...); high casts them "
                   "only for pairs a blocker may stand between")

@@ -41,9 +41,8 @@ int run_scene(const SceneOptions& o) {
     return 0;
   }
   for (const auto& d : loaded.warnings) std::fprintf(stderr, "%s\n", scene::to_string(d).c_str());
-  std::printf("%s: %zu surfaces (%zu only occlude), %zu materials, %g m per unit\n", o.path.c_str(),
-              loaded.scene.surfaces.size(), mesh.occluder_surfaces.size(), loaded.scene.materials.size(),
-              loaded.scene.metres_per_unit);
+  std::printf("%s: %zu surfaces (%zu only occlude), %zu materials, %g m per unit\n", o.path.c_str(), loaded.scene.surfaces.size(),
+              mesh.occluder_surfaces.size(), loaded.scene.materials.size(), loaded.scene.metres_per_unit);
   std::printf("patch size %g: %zu patches, %d channel%s\n", mesh.patch_size, mesh.patches.size(), mesh.channel_count(),
               mesh.channel_count() == 1 ? " (grey scene)" : "s");
   return 0;

@@ -29,7 +29,8 @@ struct VertexPatches {
     for (std::size_t i = 0; i < mesh.patches.size(); ++i) {
       const Patch& p = mesh.patches[i];
       for (int k = 0; k < p.vertex_count; ++k)
-        patches[static_cast<std::size_t>(fill[static_cast<std::size_t>(p.vertices[static_cast<std::size_t>(k)])]++)] = static_cast<int>(i);
+        patches[static_cast<std::size_t>(fill[static_cast<std::size_t>(p.vertices[static_cast<std::size_t>(k)])]++)] =
+            static_cast<int>(i);
     }
   }
   std::size_t begin(std::size_t v) const { return static_cast<std::size_t>(start[v]); }
@@ -41,7 +42,8 @@ struct VertexPatches {
 std::vector<bool> boundary_vertices(const PatchMesh& mesh) {
   std::unordered_map<std::uint64_t, int> edge_uses;
   auto key = [](int a, int b) {
-    return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(std::min(a, b))) << 32) | static_cast<std::uint32_t>(std::max(a, b));
+    return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(std::min(a, b))) << 32) |
+           static_cast<std::uint32_t>(std::max(a, b));
   };
   auto for_each_edge = [&mesh](auto&& f) {
     for (const Patch& p : mesh.patches)

@@ -82,8 +82,8 @@ void check_sizes(const scene::PatchMesh& mesh, const GlbBake& bake) {
   const std::size_t n = mesh.positions.size();
   if (bake.vertex_radiosity.size() != n || bake.lightmap_uv.size() != n)
     throw std::invalid_argument("scene.glb: " + std::to_string(bake.vertex_radiosity.size()) + " vertex radiosities and " +
-                                std::to_string(bake.lightmap_uv.size()) + " lightmap coordinates for a mesh of " + std::to_string(n) +
-                                " positions");
+                                std::to_string(bake.lightmap_uv.size()) + " lightmap coordinates for a mesh of " +
+                                std::to_string(n) + " positions");
   if (bake.lightmap_png.empty()) throw std::invalid_argument("scene.glb: the lightmap PNG is empty");
   if (!std::isfinite(bake.tone.exposure) || !(bake.tone.exposure > 0.0))
     throw std::invalid_argument("scene.glb: exposure " + std::to_string(bake.tone.exposure) + " is not a finite positive number");
@@ -97,11 +97,12 @@ struct Normals {
 };
 
 Normals normals(const scene::Scene& scene, const scene::PatchMesh& mesh, const std::vector<render::ViewTriangle>& triangles) {
-  Normals n{std::vector<glm::dvec3>(mesh.positions.size(), glm::dvec3(0.0)), std::vector<glm::dvec3>(scene.surfaces.size(), glm::dvec3(0.0))};
+  Normals n{std::vector<glm::dvec3>(mesh.positions.size(), glm::dvec3(0.0)),
+            std::vector<glm::dvec3>(scene.surfaces.size(), glm::dvec3(0.0))};
   for (const render::ViewTriangle& t : triangles) {
     const glm::dvec3& a = mesh.positions[static_cast<std::size_t>(t.vertices[0])];
     const double area = 0.5 * glm::length(glm::cross(mesh.positions[static_cast<std::size_t>(t.vertices[1])] - a,
-                                                      mesh.positions[static_cast<std::size_t>(t.vertices[2])] - a));
+                                                     mesh.positions[static_cast<std::size_t>(t.vertices[2])] - a));
     for (int v : t.vertices) n.vertex[static_cast<std::size_t>(v)] += area * t.normal;
     n.surface[static_cast<std::size_t>(t.surface)] += area * t.normal;
   }
@@ -159,7 +160,8 @@ std::vector<std::uint8_t> encode_scene_glb(const scene::Scene& scene, const scen
   tinygltf::Model model;
   model.asset.version = "2.0";
   model.asset.generator = "radbake";
-  model.asset.extras = tinygltf::Value(tinygltf::Value::Object{{"radbake_color_0_tone_map", tinygltf::Value(image::to_string(bake.tone))}});
+  model.asset.extras = tinygltf::Value(
+      tinygltf::Value::Object{{"radbake_color_0_tone_map", tinygltf::Value(image::to_string(bake.tone))}});
   BufferBuilder buffer(model);
   const std::map<std::string, int> attributes = {
       {"POSITION", buffer.floats(positions, TINYGLTF_TYPE_VEC3, 3, true)},
@@ -221,14 +223,18 @@ std::vector<std::uint8_t> encode_scene_glb(const scene::Scene& scene, const scen
 
   std::ostringstream stream;
   tinygltf::TinyGLTF writer;
-  if (!writer.WriteGltfSceneToStream(&model, stream, false, true)) throw std::runtime_error("scene.glb: tinygltf could not write the model");
+  if (!writer.WriteGltfSceneToStream(&model, stream, false, true))
+    throw std::runtime_error("scene.glb: tinygltf could not write the model");
   const std::string bytes = stream.str();
   return {bytes.begin(), bytes.end()};
 }
 
-void write_scene_glb(const std::filesystem::path& path, const scene::Scene& scene, const scene::PatchMesh& mesh, const GlbBake& bake) {
+void write_scene_glb(const std::filesystem::path& path, const scene::Scene& scene, const scene::PatchMesh& mesh,
+                     const GlbBake& bake) {
   const std::vector<std::uint8_t> bytes = encode_scene_glb(scene, mesh, bake);
-  write_file_atomically(path, [&bytes](std::ostream& out) { out.write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size())); });
+  write_file_atomically(path, [&bytes](std::ostream& out) {
+    out.write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
+  });
 }
 
 }  // namespace radbake::exporter

@@ -55,6 +55,7 @@ std::vector<std::uint8_t> encode_scene_glb(const scene::Scene& scene, const scen
 
 // encode_scene_glb, written atomically (host/io/atomic_file.h): std::runtime_error naming the path
 // on failure, the old file untouched.
-void write_scene_glb(const std::filesystem::path& path, const scene::Scene& scene, const scene::PatchMesh& mesh, const GlbBake& bake);
+void write_scene_glb(const std::filesystem::path& path, const scene::Scene& scene, const scene::PatchMesh& mesh,
+                     const GlbBake& bake);
 
 }  // namespace radbake::exporter

@@ -11,10 +11,10 @@
 namespace radbake {
 
 struct FixedSolveOptions {
-  double tolerance = 1e-4;        // fraction of the emitted power left unshot, in [0, 1]
+  double tolerance = 1e-4;  // fraction of the emitted power left unshot, in [0, 1]
   std::uint32_t max_shots = 1'000'000;
-  bool record_shooters = false;   // keep the shooter of every shot (for replays)
-  bool lookahead = false;         // choose shooters one shot early (solver_start), as a pipelined target does
+  bool record_shooters = false;  // keep the shooter of every shot (for replays)
+  bool lookahead = false;        // choose shooters one shot early (solver_start), as a pipelined target does
 };
 
 struct FixedSolveResult {

@@ -41,17 +41,17 @@ std::uint8_t column_shift(double largest, int bits) {
 
 // One column's account, in area units × F (not yet divided by anything).
 struct ColumnStats {
-  double energy;          // Σ_j A_j F_ji
-  double energy_error;    // Σ_j A_j (F^q_ji − F_ji)
-  double zeroed_energy;   // Σ_j A_j F_ji over F_ji > 0 with F^q_ji = 0
-  std::uint64_t zeroed;   // those entries
-  std::uint64_t zeros;    // entries with F^q_ji = 0
+  double energy;         // Σ_j A_j F_ji
+  double energy_error;   // Σ_j A_j (F^q_ji − F_ji)
+  double zeroed_energy;  // Σ_j A_j F_ji over F_ji > 0 with F^q_ji = 0
+  std::uint64_t zeroed;  // those entries
+  std::uint64_t zeros;   // entries with F^q_ji = 0
 };
 
 // One column: floor every mantissa, then round up, largest remainder first, while that brings
 // Σ_j A_j m_j closer to the exact Σ_j A_j F_ji 2^shift. Each mantissa stays within 1 LSB.
-ColumnStats quantise_column(const RadiosityProblem& p, const std::vector<std::uint32_t>& area, int i, int bits,
-                            std::uint16_t* m, std::uint8_t& shift_out) {
+ColumnStats quantise_column(const RadiosityProblem& p, const std::vector<std::uint32_t>& area, int i, int bits, std::uint16_t* m,
+                            std::uint8_t& shift_out) {
   const int n = p.patch_count;
   double largest = 0;
   for (int j = 0; j < n; ++j) largest = std::max(largest, p.F(j, i));

@@ -20,7 +20,7 @@
 namespace radbake {
 
 struct QuantiseOptions {
-  int form_factor_bits = 16;  // 1..16
+  int form_factor_bits = 16;                    // 1..16
   int radiosity_bits = kRadiosityBoundBitsMax;  // 8..30: LSBs spent on the radiosity bound
 };
 
@@ -41,19 +41,19 @@ struct QuantisedScene {
   // What quantisation cost, for reports. The energy the columns carry is C = Σ_i Σ_j A_j F_ji
   // (A the quantised areas; what every patch's unit unshot radiosity delivers, summed), C^q the
   // same with the quantised factors.
-  double radiosity_bound = 0;           // E_max / (1 − max ρ·r), scene units
-  double max_row_sum = 0;               // of the quantised F
-  double max_column_energy_error = 0;   // max_i |Σ_j A_j (F^q_ji − F_ji)| / A_i
-  double max_reflectance_error = 0;     // max |ρ^q − ρ|
+  double radiosity_bound = 0;             // E_max / (1 − max ρ·r), scene units
+  double max_row_sum = 0;                 // of the quantised F
+  double max_column_energy_error = 0;     // max_i |Σ_j A_j (F^q_ji − F_ji)| / A_i
+  double max_reflectance_error = 0;       // max |ρ^q − ρ|
   std::uint64_t zeroed_form_factors = 0;  // entries > 0 that quantised to 0
-  double energy_error_fraction = 0;           // (C^q − C) / C: > 0 created, < 0 lost
-  double energy_error_abs_fraction = 0;       // Σ_i |Σ_j A_j (F^q_ji − F_ji)| / C: no cancelling between columns
-  double zeroed_energy_fraction = 0;          // Σ A_j F_ji over entries that quantised to 0, / C
-  double zero_fraction = 0;                   // of the n² quantised entries, those that are 0 (what zero runs save)
+  double energy_error_fraction = 0;       // (C^q − C) / C: > 0 created, < 0 lost
+  double energy_error_abs_fraction = 0;   // Σ_i |Σ_j A_j (F^q_ji − F_ji)| / C: no cancelling between columns
+  double zeroed_energy_fraction = 0;      // Σ A_j F_ji over entries that quantised to 0, / C
+  double zero_fraction = 0;               // of the n² quantised entries, those that are 0 (what zero runs save)
   // Emission below half an LSB rounds to 0: such an emitter is gone from the solve. Counted, with
   // the share of the emitted power (Σ A·E over channels) it carried, so a report can say so.
-  std::uint32_t zeroed_emitters = 0;          // patch-channels with E > 0 that quantised to 0
-  double zeroed_emission_fraction = 0;        // their Σ A·E / the scene's Σ A·E
+  std::uint32_t zeroed_emitters = 0;    // patch-channels with E > 0 that quantised to 0
+  double zeroed_emission_fraction = 0;  // their Σ A·E / the scene's Σ A·E
 
   FormFactorColumn column(std::uint16_t shooter) const {
     return {mantissa.data() + static_cast<std::size_t>(shooter) * patch_count, shift[shooter]};

@@ -6,16 +6,15 @@
 
 namespace radbake {
 
-CullResult cull_unseen_patches(const FormFactorScene& scene, const FormFactorMatrix& f,
-                               std::span<const int> patch_surface) {
+CullResult cull_unseen_patches(const FormFactorScene& scene, const FormFactorMatrix& f, std::span<const int> patch_surface) {
   const int n = f.patch_count;
   if (static_cast<std::size_t>(n) != scene.patches.size() ||
       f.values.size() != static_cast<std::size_t>(n) * static_cast<std::size_t>(n))
     throw std::invalid_argument("culling: the form-factor matrix has " + std::to_string(n) + " patches and the scene " +
                                 std::to_string(scene.patches.size()));
   if (!patch_surface.empty() && patch_surface.size() != scene.patches.size())
-    throw std::invalid_argument("culling: the patch → surface map has " + std::to_string(patch_surface.size()) +
-                                " entries for " + std::to_string(n) + " patches");
+    throw std::invalid_argument("culling: the patch → surface map has " + std::to_string(patch_surface.size()) + " entries for " +
+                                std::to_string(n) + " patches");
   CullResult r;
   r.reduced_index.assign(static_cast<std::size_t>(n), -1);
   std::map<int, CulledSurface> by_surface;

@@ -24,21 +24,20 @@ struct CulledSurface {
 };
 
 struct CullResult {
-  std::vector<int> kept;            // patch ids left in the solve, ascending: reduced index → patch id
-  std::vector<int> reduced_index;   // patch id → index in `reduced`, −1 for a culled patch
-  std::vector<int> culled;          // patch ids removed, ascending
-  double culled_area = 0.0;         // scene units²
+  std::vector<int> kept;           // patch ids left in the solve, ascending: reduced index → patch id
+  std::vector<int> reduced_index;  // patch id → index in `reduced`, −1 for a culled patch
+  std::vector<int> culled;         // patch ids removed, ascending
+  double culled_area = 0.0;        // scene units²
   // Σ A_j F_ji over kept j and culled i: energy kept patches sent to culled ones (scene units²
   // per unit radiosity), 0 for a reciprocal method.
   double culled_column_flux = 0.0;
   std::vector<CulledSurface> culled_by_surface;  // surfaces with a culled patch, by surface, ascending
-  FormFactorMatrix reduced;         // F over the kept patches, rows and columns in `kept` order
+  FormFactorMatrix reduced;                      // F over the kept patches, rows and columns in `kept` order
 };
 
 // `patch_surface` (patch id → surface, as scene::Patch::surface) may be empty: no per-surface
 // figures then. Throws std::invalid_argument when the matrix, the scene and the map disagree on
 // the patch count.
-CullResult cull_unseen_patches(const FormFactorScene& scene, const FormFactorMatrix& f,
-                               std::span<const int> patch_surface = {});
+CullResult cull_unseen_patches(const FormFactorScene& scene, const FormFactorMatrix& f, std::span<const int> patch_surface = {});
 
 }  // namespace radbake

@@ -13,8 +13,8 @@ namespace radbake {
 
 struct ExactMatrixOptions {
   formfactor::exact::ContourQuadrature quadrature{};
-  int threads = 0;                          // 0: every core
-  std::function<void(double)> progress;     // fraction done, serialised, ending at 1
+  int threads = 0;                       // 0: every core
+  std::function<void(double)> progress;  // fraction done, serialised, ending at 1
 };
 
 FormFactorMatrix exact_unoccluded_form_factors(const FormFactorScene& scene, const ExactMatrixOptions& options = {});

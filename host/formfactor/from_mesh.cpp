@@ -28,7 +28,8 @@ FormFactorScene form_factor_scene(const scene::PatchMesh& mesh) {
   s.patches.reserve(mesh.patches.size());
   for (const scene::Patch& patch : mesh.patches) {
     PatchPolygon p;
-    for (int k = 0; k < patch.vertex_count; ++k) p.vertices.push_back(mesh.positions[static_cast<std::size_t>(patch.vertices[k])]);
+    for (int k = 0; k < patch.vertex_count; ++k)
+      p.vertices.push_back(mesh.positions[static_cast<std::size_t>(patch.vertices[k])]);
     // The mesher's own area, centroid and normal: one definition of each patch.
     p.normal = patch.normal;
     p.centroid = patch.centroid;

@@ -40,7 +40,6 @@ struct FormFactorRunStats {
 // Throws std::invalid_argument for an unknown method or bad parameters, and for exact-unoccluded on a
 // scene with occluders (it would ignore them).
 FormFactorMatrix compute_form_factors(const FormFactorScene& scene, const FormFactorMethod& method,
-                                      const std::function<void(double)>& progress = {},
-                                      FormFactorRunStats* stats = nullptr);
+                                      const std::function<void(double)>& progress = {}, FormFactorRunStats* stats = nullptr);
 
 }  // namespace radbake

@@ -15,8 +15,7 @@ int resolve_threads(int requested) {
 }
 
 void for_each_row(int count, int threads, const std::function<void(double)>& progress,
-                  const std::function<std::function<void(int)>()>& make_row,
-                  const std::function<double(int)>& row_weight) {
+                  const std::function<std::function<void(int)>()>& make_row, const std::function<double(int)>& row_weight) {
   if (count <= 0) {
     if (progress) progress(1.0);
     return;

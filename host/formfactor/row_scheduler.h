@@ -17,7 +17,6 @@ int resolve_threads(int requested);
 // serialised and non-decreasing, ending at 1: rows weigh row_weight(i) each (1 when it is empty).
 // The first exception thrown by a row stops the handing out of rows and is rethrown here.
 void for_each_row(int count, int threads, const std::function<void(double)>& progress,
-                  const std::function<std::function<void(int)>()>& make_row,
-                  const std::function<double(int)>& row_weight = {});
+                  const std::function<std::function<void(int)>()>& make_row, const std::function<double(int)>& row_weight = {});
 
 }  // namespace radbake::formfactor

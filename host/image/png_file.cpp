@@ -16,9 +16,7 @@ namespace {
 // png_image owns libpng state between begin_read and finish_read; free it on every path.
 struct PngImage {
   png_image image{};
-  PngImage() {
-    image.version = PNG_IMAGE_VERSION;
-  }
+  PngImage() { image.version = PNG_IMAGE_VERSION; }
   ~PngImage() { png_image_free(&image); }
   PngImage(const PngImage&) = delete;
   PngImage& operator=(const PngImage&) = delete;

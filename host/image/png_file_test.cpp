@@ -27,8 +27,7 @@ TEST(Png, WritesTheDisplayBytesOfEveryPixel) {
   ASSERT_EQ(read.width, 3);
   ASSERT_EQ(read.height, 2);
   // 0.002 → 12.92 · 0.002 · 255 = 6.59 → 7.
-  const std::vector<std::uint8_t> expected = {188, 0, 255, 10, 118, 255, 137, 137, 137,
-                                              255, 188, 0, 0, 0, 0, 0, 7, 188};
+  const std::vector<std::uint8_t> expected = {188, 0, 255, 10, 118, 255, 137, 137, 137, 255, 188, 0, 0, 0, 0, 0, 7, 188};
   EXPECT_EQ(read.rgb, expected);
 }
 

@@ -40,7 +40,8 @@ LinearImage gradient(int width, int height) {
   LinearImage image(width, height);
   for (int y = 0; y < height; ++y)
     for (int x = 0; x < width; ++x)
-      image.set(x, y, {static_cast<float>(x) / static_cast<float>(width), static_cast<float>(y) / static_cast<float>(height), 0.25f});
+      image.set(x, y,
+                {static_cast<float>(x) / static_cast<float>(width), static_cast<float>(y) / static_cast<float>(height), 0.25f});
   return image;
 }
 

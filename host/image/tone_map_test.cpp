@@ -26,11 +26,11 @@ TEST(DisplayByte, HandComputedBytes) {
   const ToneMap unit{};
   EXPECT_EQ(display_byte(0.0, unit), 0);
   EXPECT_EQ(display_byte(1.0, unit), 255);
-  EXPECT_EQ(display_byte(0.5, unit), 188);        // 0.73536 · 255 = 187.52
-  EXPECT_EQ(display_byte(0.0031308, unit), 10);   // 0.04045 · 255 = 10.31
-  EXPECT_EQ(display_byte(0.18, unit), 118);       // 0.46135 · 255 = 117.64
-  EXPECT_EQ(display_byte(-3.0, unit), 0);         // negative light clamps to black
-  EXPECT_EQ(display_byte(7.0, unit), 255);        // clamp curve saturates
+  EXPECT_EQ(display_byte(0.5, unit), 188);       // 0.73536 · 255 = 187.52
+  EXPECT_EQ(display_byte(0.0031308, unit), 10);  // 0.04045 · 255 = 10.31
+  EXPECT_EQ(display_byte(0.18, unit), 118);      // 0.46135 · 255 = 117.64
+  EXPECT_EQ(display_byte(-3.0, unit), 0);        // negative light clamps to black
+  EXPECT_EQ(display_byte(7.0, unit), 255);       // clamp curve saturates
   // Exposure multiplies first: 0.25 · 2 = 0.5.
   EXPECT_EQ(display_byte(0.25, ToneMap{2.0, ToneCurve::clamp}), 188);
   // Reinhard: 1 → 1/2 → 188; 3 → 3/4 → 0.88075 · 255 = 224.59.

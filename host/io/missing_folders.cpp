@@ -18,9 +18,9 @@ std::vector<fs::path> make_missing_folders(const fs::path& folder, const fs::pat
     const fs::file_status s = fs::symlink_status(p, error);
     if (fs::is_directory(fs::status(p, error))) break;  // a folder, or a link to one: made already
     if (fs::exists(s) || fs::is_symlink(s)) {
-      throw std::runtime_error("cannot make folder " + p.string() + " for " + output.string() + ": " +
-                               (fs::is_symlink(s) ? "it is a link to nothing or to something other than a folder"
-                                                  : "a file is in its place"));
+      throw std::runtime_error(
+          "cannot make folder " + p.string() + " for " + output.string() + ": " +
+          (fs::is_symlink(s) ? "it is a link to nothing or to something other than a folder" : "a file is in its place"));
     }
     missing.insert(missing.begin(), p);
     if (p == p.parent_path()) break;  // the root

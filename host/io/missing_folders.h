@@ -12,8 +12,7 @@ namespace radbake {
 // so a caller whose work then fails can take them away again (remove_made_folders). Throws
 // std::runtime_error "cannot make folder X for OUTPUT: why" naming the first one it could not make;
 // the folders it made before that are removed again first.
-std::vector<std::filesystem::path> make_missing_folders(const std::filesystem::path& folder,
-                                                        const std::filesystem::path& output);
+std::vector<std::filesystem::path> make_missing_folders(const std::filesystem::path& folder, const std::filesystem::path& output);
 
 // Removes what make_missing_folders made, innermost first, each only while it is empty: a folder
 // something else has written into since is left as it is.

@@ -54,8 +54,8 @@ PatchPolygon texel_polygon(const Atlas& atlas, const Chart& chart, const scene::
   PatchPolygon polygon;
   polygon.count = patch.vertex_count;
   for (int k = 0; k < patch.vertex_count; ++k)
-    polygon.corners[static_cast<std::size_t>(k)] =
-        atlas.texel_position(chart, mesh.positions[static_cast<std::size_t>(patch.vertices[static_cast<std::size_t>(k)])]);
+    polygon.corners[static_cast<std::size_t>(k)] = atlas.texel_position(
+        chart, mesh.positions[static_cast<std::size_t>(patch.vertices[static_cast<std::size_t>(k)])]);
   return polygon;
 }
 
@@ -69,11 +69,14 @@ void cover_texels(Atlas& atlas, const Chart& chart, const scene::PatchMesh& mesh
     }
     // Texels whose centre (x + ½) can lie in [lo, hi], clipped to the chart's footprint.
     const TexelRect& f = chart.footprint;
-    const int x0 = std::max(f.x, static_cast<int>(std::floor(lo.x - 0.5))), x1 = std::min(f.x + f.width - 1, static_cast<int>(std::ceil(hi.x - 0.5)));
-    const int y0 = std::max(f.y, static_cast<int>(std::floor(lo.y - 0.5))), y1 = std::min(f.y + f.height - 1, static_cast<int>(std::ceil(hi.y - 0.5)));
+    const int x0 = std::max(f.x, static_cast<int>(std::floor(lo.x - 0.5))),
+              x1 = std::min(f.x + f.width - 1, static_cast<int>(std::ceil(hi.x - 0.5)));
+    const int y0 = std::max(f.y, static_cast<int>(std::floor(lo.y - 0.5))),
+              y1 = std::min(f.y + f.height - 1, static_cast<int>(std::ceil(hi.y - 0.5)));
     for (int y = y0; y <= y1; ++y)
       for (int x = x0; x <= x1; ++x) {
-        int& owner = atlas.texel_patch[static_cast<std::size_t>(y) * static_cast<std::size_t>(atlas.width) + static_cast<std::size_t>(x)];
+        int& owner =
+            atlas.texel_patch[static_cast<std::size_t>(y) * static_cast<std::size_t>(atlas.width) + static_cast<std::size_t>(x)];
         if (owner < 0 && contains(polygon, {x + 0.5, y + 0.5})) owner = p;
       }
   }
@@ -87,7 +90,8 @@ void dilate(Atlas& atlas, const Chart& chart) {
   };
   std::vector<bool> covered(static_cast<std::size_t>(c.width) * static_cast<std::size_t>(c.height));
   for (int y = 0; y < c.height; ++y)
-    for (int x = 0; x < c.width; ++x) covered[static_cast<std::size_t>(y * c.width + x)] = atlas.texel_patch[atlas_index(x, y)] >= 0;
+    for (int x = 0; x < c.width; ++x)
+      covered[static_cast<std::size_t>(y * c.width + x)] = atlas.texel_patch[atlas_index(x, y)] >= 0;
   const std::vector<int> nearest = nearest_seed(covered, c.width, c.height);
   for (int y = 0; y < c.height; ++y)
     for (int x = 0; x < c.width; ++x) {
@@ -100,19 +104,25 @@ void dilate(Atlas& atlas, const Chart& chart) {
 
 glm::dvec2 Atlas::texel_position(const Chart& chart, const glm::dvec3& point) const {
   // The frame's v runs up the surface, image rows run down.
-  return chart.origin + glm::dvec2(glm::dot(point, chart.frame.u) - chart.frame.min.x, chart.frame.max.y - glm::dot(point, chart.frame.v)) *
-                            texels_per_unit;
+  return chart.origin +
+         glm::dvec2(glm::dot(point, chart.frame.u) - chart.frame.min.x, chart.frame.max.y - glm::dot(point, chart.frame.v)) *
+             texels_per_unit;
 }
 
 Atlas build_atlas(const scene::PatchMesh& mesh, const AtlasOptions& options) {
-  if (options.max_size < 1) throw std::invalid_argument("lightmap: the maximum atlas size must be at least 1, not " + std::to_string(options.max_size));
-  if (options.padding < 2) throw std::invalid_argument("lightmap: the padding between charts must be at least 2 texels, not " + std::to_string(options.padding));
+  if (options.max_size < 1)
+    throw std::invalid_argument("lightmap: the maximum atlas size must be at least 1, not " + std::to_string(options.max_size));
+  if (options.padding < 2)
+    throw std::invalid_argument("lightmap: the padding between charts must be at least 2 texels, not " +
+                                std::to_string(options.padding));
   if (!std::isfinite(options.texels_per_unit) || options.texels_per_unit < 0.0)
-    throw std::invalid_argument("lightmap: texels per unit must be finite and ≥ 0, not " + std::to_string(options.texels_per_unit));
+    throw std::invalid_argument("lightmap: texels per unit must be finite and ≥ 0, not " +
+                                std::to_string(options.texels_per_unit));
   if (mesh.patches.empty()) throw std::invalid_argument("lightmap: the mesh has no patches to chart");
   double density = options.texels_per_unit;
   if (density == 0.0) {
-    if (!(mesh.patch_size > 0.0)) throw std::invalid_argument("lightmap: the mesh has no patch size to derive a texel density from");
+    if (!(mesh.patch_size > 0.0))
+      throw std::invalid_argument("lightmap: the mesh has no patch size to derive a texel density from");
     density = 4.0 / mesh.patch_size;
   }
 
@@ -141,7 +151,8 @@ Atlas build_atlas(const scene::PatchMesh& mesh, const AtlasOptions& options) {
   while (layout.width > options.max_size || layout.height > options.max_size) {
     if (std::all_of(layout.footprints.begin(), layout.footprints.end(), [](RectSize r) { return r.width == 2 && r.height == 2; }))
       throw std::invalid_argument("lightmap: " + std::to_string(atlas.charts.size()) + " charts do not fit an atlas of " +
-                                  std::to_string(options.max_size) + " × " + std::to_string(options.max_size) + " texels at any density");
+                                  std::to_string(options.max_size) + " × " + std::to_string(options.max_size) +
+                                  " texels at any density");
     const double ratio = static_cast<double>(options.max_size) / std::max(layout.width, layout.height);
     density *= std::min(0.95, ratio);
     layout = lay_out(atlas.charts, density, options.padding);

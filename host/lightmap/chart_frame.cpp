@@ -36,7 +36,8 @@ ChartFrame chart_frame(const scene::PatchMesh& mesh, const std::vector<int>& pat
   }
   const double length = glm::length(summed);
   if (!(length > 0.0) || !std::isfinite(length))
-    throw std::invalid_argument("lightmap: surface " + std::to_string(mesh.patches[static_cast<std::size_t>(patches[0])].surface) +
+    throw std::invalid_argument("lightmap: surface " +
+                                std::to_string(mesh.patches[static_cast<std::size_t>(patches[0])].surface) +
                                 " has no area to chart");
   frame.normal = summed / length;
   std::sort(vertices.begin(), vertices.end());
@@ -52,8 +53,9 @@ ChartFrame chart_frame(const scene::PatchMesh& mesh, const std::vector<int>& pat
   for (int p : patches) {
     const scene::Patch& patch = mesh.patches[static_cast<std::size_t>(p)];
     for (int k = 0; k < patch.vertex_count; ++k) {
-      const glm::dvec3 edge = mesh.positions[static_cast<std::size_t>(patch.vertices[static_cast<std::size_t>((k + 1) % patch.vertex_count)])] -
-                              mesh.positions[static_cast<std::size_t>(patch.vertices[static_cast<std::size_t>(k)])];
+      const glm::dvec3 edge =
+          mesh.positions[static_cast<std::size_t>(patch.vertices[static_cast<std::size_t>((k + 1) % patch.vertex_count)])] -
+          mesh.positions[static_cast<std::size_t>(patch.vertices[static_cast<std::size_t>(k)])];
       double turn = std::fmod(std::atan2(glm::dot(edge, v0), glm::dot(edge, u0)), quarter);
       if (turn < 0.0) turn += quarter;
       if (turn > quarter - 1e-9) turn = 0.0;

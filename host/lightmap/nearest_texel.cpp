@@ -7,8 +7,11 @@ namespace radbake::lightmap {
 
 std::vector<int> nearest_seed(const std::vector<bool>& seed, int width, int height) {
   const std::size_t count = static_cast<std::size_t>(width) * static_cast<std::size_t>(height);
-  if (width < 0 || height < 0 || seed.size() != count) throw std::invalid_argument("nearest_seed: mask size does not match the grid");
-  const auto at = [width](int x, int y) { return static_cast<std::size_t>(y) * static_cast<std::size_t>(width) + static_cast<std::size_t>(x); };
+  if (width < 0 || height < 0 || seed.size() != count)
+    throw std::invalid_argument("nearest_seed: mask size does not match the grid");
+  const auto at = [width](int x, int y) {
+    return static_cast<std::size_t>(y) * static_cast<std::size_t>(width) + static_cast<std::size_t>(x);
+  };
   constexpr int none = -1;
 
   // Pass 1, down each column: the nearest seed row in that column (two sweeps).

@@ -45,8 +45,6 @@ class GaussSeidelIteration final : public Iteration {
 
 }  // namespace
 
-std::unique_ptr<ReferenceSolver> make_gauss_seidel() {
-  return std::make_unique<IterativeSolver<GaussSeidelIteration>>();
-}
+std::unique_ptr<ReferenceSolver> make_gauss_seidel() { return std::make_unique<IterativeSolver<GaussSeidelIteration>>(); }
 
 }  // namespace radbake::reference

@@ -35,8 +35,7 @@ class JacobiIteration final : public Iteration {
   void gather_next() {
     const auto channels = static_cast<std::size_t>(problem_.channel_count);
     for (int i = 0; i < problem_.patch_count; ++i)
-      gather_row(problem_, i, current_,
-                 std::span<double>(next_).subspan(static_cast<std::size_t>(i) * channels, channels));
+      gather_row(problem_, i, current_, std::span<double>(next_).subspan(static_cast<std::size_t>(i) * channels, channels));
     residual_ = distance2(next_, current_) / emission_norm_;
   }
 

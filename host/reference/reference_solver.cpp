@@ -17,11 +17,9 @@ namespace {
 // met and silently run to max_row_ops.
 void validate_options(const ReferenceOptions& options) {
   if (!(options.tolerance >= 0.0))
-    throw std::invalid_argument("reference solver: tolerance " + std::to_string(options.tolerance) +
-                                " must be a number ≥ 0");
+    throw std::invalid_argument("reference solver: tolerance " + std::to_string(options.tolerance) + " must be a number ≥ 0");
   if (options.max_row_ops < 0)
-    throw std::invalid_argument("reference solver: max_row_ops " + std::to_string(options.max_row_ops) +
-                                " must be ≥ 0");
+    throw std::invalid_argument("reference solver: max_row_ops " + std::to_string(options.max_row_ops) + " must be ≥ 0");
 }
 
 // Without emission the answer is B = 0 exactly, and the relative residual (a ratio to ||E||)
@@ -98,8 +96,7 @@ ReferenceResult run_iterations(Iteration& iteration, const ReferenceOptions& opt
   const std::int64_t per_step = iteration.row_ops_per_step();
   double residual = iteration.relative_residual();
   result.history.push_back({0, residual});
-  while (residual > options.tolerance && std::isfinite(residual) &&
-         step_fits(result.row_ops, per_step, options.max_row_ops)) {
+  while (residual > options.tolerance && std::isfinite(residual) && step_fits(result.row_ops, per_step, options.max_row_ops)) {
     iteration.step();
     result.row_ops += per_step;
     residual = iteration.relative_residual();

@@ -29,8 +29,8 @@ struct ResidualSample {
 };
 
 struct ReferenceOptions {
-  double tolerance = 1e-9;            // stop when the relative residual is at most this
-  std::int64_t max_row_ops = 1 << 30; // and never do more than this many row operations
+  double tolerance = 1e-9;             // stop when the relative residual is at most this
+  std::int64_t max_row_ops = 1 << 30;  // and never do more than this many row operations
   // Called after each sweep (Jacobi, Gauss–Seidel) or shot (Southwell) with the row operations
   // so far and the current radiosity estimate B ([patch · channels + channel]).
   std::function<void(std::int64_t row_ops, std::span<const double> radiosity)> observer;

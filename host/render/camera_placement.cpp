@@ -36,7 +36,8 @@ glm::dvec3 closest_point(const glm::dvec3& p, const glm::dvec3& a, const glm::dv
 }
 
 // The distance along the ray to triangle abc (Möller–Trumbore, edges included), if it is hit ahead.
-std::optional<double> ray_hit(const glm::dvec3& origin, const glm::dvec3& dir, const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c) {
+std::optional<double> ray_hit(const glm::dvec3& origin, const glm::dvec3& dir, const glm::dvec3& a, const glm::dvec3& b,
+                              const glm::dvec3& c) {
   const glm::dvec3 e1 = b - a, e2 = c - a;
   const glm::dvec3 pv = glm::cross(dir, e2);
   const double det = glm::dot(e1, pv);

@@ -50,7 +50,8 @@ ChosenCamera default_camera(const scene::PatchMesh& mesh, const std::vector<View
       const glm::dvec3& p0 = mesh.positions[static_cast<std::size_t>(t.vertices[0])];
       const glm::dvec3& p1 = mesh.positions[static_cast<std::size_t>(t.vertices[1])];
       const glm::dvec3& p2 = mesh.positions[static_cast<std::size_t>(t.vertices[2])];
-      if (std::abs(p0[a] - plane) > tolerance || std::abs(p1[a] - plane) > tolerance || std::abs(p2[a] - plane) > tolerance) continue;
+      if (std::abs(p0[a] - plane) > tolerance || std::abs(p1[a] - plane) > tolerance || std::abs(p2[a] - plane) > tolerance)
+        continue;
       area += 0.5 * glm::length(glm::cross(p1 - p0, p2 - p0));
     }
     closed[s] = area / side_area;
@@ -78,7 +79,8 @@ ChosenCamera default_camera(const scene::PatchMesh& mesh, const std::vector<View
   const double tan_v = tan_half_degrees(kDefaultFovDegrees);
   const double distance = 1.05 * std::max(half_across / (tan_v * aspect_ratio), half_up / tan_v);
   const glm::dvec3 side_centre = centre + outward * half[side.axis];
-  return {{side_centre + outward * distance, centre, up, kDefaultFovDegrees}, std::string("default: from outside the open ") + side.name + " side"};
+  return {{side_centre + outward * distance, centre, up, kDefaultFovDegrees},
+          std::string("default: from outside the open ") + side.name + " side"};
 }
 
 ChosenCamera choose_camera(const scene::Scene& scene, const scene::PatchMesh& mesh, const std::vector<ViewTriangle>& triangles,
@@ -93,7 +95,8 @@ ChosenCamera choose_camera(const scene::Scene& scene, const scene::PatchMesh& me
     validate(chosen.camera);
   } else {
     chosen = default_camera(mesh, triangles, aspect_ratio);
-    if (scene.camera) chosen.description += " (the scene's camera '" + scene.camera->name + "' is orthographic, which the view does not draw)";
+    if (scene.camera)
+      chosen.description += " (the scene's camera '" + scene.camera->name + "' is orthographic, which the view does not draw)";
   }
   check_camera_placement(scene, mesh, triangles, chosen.camera);
   return chosen;

@@ -46,7 +46,8 @@ class Raster {
  public:
   explicit Raster(const RenderOptions& options)
       : image_(options.width, options.height),
-        depth_(static_cast<std::size_t>(options.width) * static_cast<std::size_t>(options.height), std::numeric_limits<double>::infinity()) {
+        depth_(static_cast<std::size_t>(options.width) * static_cast<std::size_t>(options.height),
+               std::numeric_limits<double>::infinity()) {
     for (int y = 0; y < options.height; ++y)
       for (int x = 0; x < options.width; ++x) image_.set(x, y, options.background);
   }
@@ -70,7 +71,8 @@ class Raster {
         const double la = wa / area2, lb = wb / area2, lc = wc / area2;
         const double inv_depth = la * a.inv_depth + lb * b.inv_depth + lc * c.inv_depth;
         const double depth = 1.0 / inv_depth;
-        double& stored = depth_[static_cast<std::size_t>(y) * static_cast<std::size_t>(image_.width) + static_cast<std::size_t>(x)];
+        double& stored =
+            depth_[static_cast<std::size_t>(y) * static_cast<std::size_t>(image_.width) + static_cast<std::size_t>(x)];
         if (!(depth < stored)) continue;
         stored = depth;
         const glm::dvec3 colour = (la * a.colour_over_depth + lb * b.colour_over_depth + lc * c.colour_over_depth) * depth;
@@ -100,7 +102,8 @@ class Raster {
 }  // namespace
 
 image::LinearImage render_view(const scene::PatchMesh& mesh, const std::vector<ViewTriangle>& triangles,
-                               const std::vector<glm::dvec3>& vertex_values, const ViewCamera& camera, const RenderOptions& options) {
+                               const std::vector<glm::dvec3>& vertex_values, const ViewCamera& camera,
+                               const RenderOptions& options) {
   if (vertex_values.size() != mesh.positions.size())
     throw std::invalid_argument("view: " + std::to_string(vertex_values.size()) + " vertex values for a mesh of " +
                                 std::to_string(mesh.positions.size()) + " positions");
@@ -121,9 +124,10 @@ image::LinearImage render_view(const scene::PatchMesh& mesh, const std::vector<V
   };
   auto to_screen = [&](const CameraVertex& v) {
     const double inv_depth = 1.0 / v.at.z;
-    return ScreenVertex{{0.5 * options.width * (1.0 + v.at.x * inv_depth / tan_h), 0.5 * options.height * (1.0 - v.at.y * inv_depth / tan_v)},
-                        inv_depth,
-                        v.colour * inv_depth};
+    return ScreenVertex{
+        {0.5 * options.width * (1.0 + v.at.x * inv_depth / tan_h), 0.5 * options.height * (1.0 - v.at.y * inv_depth / tan_v)},
+        inv_depth,
+        v.colour * inv_depth};
   };
 
   Raster raster(options);

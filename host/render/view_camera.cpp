@@ -12,7 +12,7 @@ namespace radbake::render {
 namespace {
 
 constexpr std::array<const char*, 10> kFieldNames = {"eye x",    "eye y", "eye z", "target x", "target y",
-                                                    "target z", "up x",  "up y",  "up z",     "fov (degrees)"};
+                                                     "target z", "up x",  "up y",  "up z",     "fov (degrees)"};
 
 bool finite(const glm::dvec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
 
@@ -60,9 +60,11 @@ ViewCamera parse_camera(std::string_view text) {
     rest.remove_prefix(comma + 1);
   }
   if (field != values.size())
-    throw std::invalid_argument(quoted + "expected 10 comma-separated numbers (eye x,y,z, target x,y,z, up x,y,z, fov in degrees), got " +
+    throw std::invalid_argument(quoted +
+                                "expected 10 comma-separated numbers (eye x,y,z, target x,y,z, up x,y,z, fov in degrees), got " +
                                 std::to_string(field));
-  const ViewCamera camera{{values[0], values[1], values[2]}, {values[3], values[4], values[5]}, {values[6], values[7], values[8]}, values[9]};
+  const ViewCamera camera{
+      {values[0], values[1], values[2]}, {values[3], values[4], values[5]}, {values[6], values[7], values[8]}, values[9]};
   try {
     validate(camera);
   } catch (const std::invalid_argument& e) {
@@ -73,7 +75,8 @@ ViewCamera parse_camera(std::string_view text) {
 
 std::string to_string(const ViewCamera& c) {
   std::string text;
-  const double values[] = {c.eye.x, c.eye.y, c.eye.z, c.target.x, c.target.y, c.target.z, c.up.x, c.up.y, c.up.z, c.vertical_fov_degrees};
+  const double values[] = {c.eye.x,    c.eye.y, c.eye.z, c.target.x, c.target.y,
+                           c.target.z, c.up.x,  c.up.y,  c.up.z,     c.vertical_fov_degrees};
   for (double v : values) {
     char buffer[32];
     const auto result = std::to_chars(buffer, buffer + sizeof buffer, v);  // shortest form that reads back exactly

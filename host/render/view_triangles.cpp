@@ -24,8 +24,8 @@ std::vector<ViewTriangle> view_triangles(const scene::Scene& scene, const scene:
     const auto frame = scene::PlaneFrame::from(points.front(), normal);
     const auto corners = scene::triangulate(frame.project(points));
     if (corners.empty())
-      throw std::invalid_argument("view: occluder face of surface '" + scene.surfaces[static_cast<std::size_t>(face.surface)].name +
-                                  "' cannot be triangulated");
+      throw std::invalid_argument("view: occluder face of surface '" +
+                                  scene.surfaces[static_cast<std::size_t>(face.surface)].name + "' cannot be triangulated");
     for (const auto& c : corners)
       triangles.push_back({{face.vertices[static_cast<std::size_t>(c[0])], face.vertices[static_cast<std::size_t>(c[1])],
                             face.vertices[static_cast<std::size_t>(c[2])]},

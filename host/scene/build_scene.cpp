@@ -122,9 +122,8 @@ Scene build_scene(RawScene raw, const LoadOptions& options, Diagnostics& out) {
   scene.camera = raw.camera;
 
   report_occluders(scene, raw.materials, out);
-  if (std::all_of(scene.surfaces.begin(), scene.surfaces.end(), [&](const Surface& s) {
-        return scene.materials[static_cast<std::size_t>(s.material)].occluder_only();
-      })) {
+  if (std::all_of(scene.surfaces.begin(), scene.surfaces.end(),
+                  [&](const Surface& s) { return scene.materials[static_cast<std::size_t>(s.material)].occluder_only(); })) {
     throw SceneError(raw.source, 0, "every surface neither reflects nor emits: nothing to solve");
   }
   const bool emits = std::any_of(scene.surfaces.begin(), scene.surfaces.end(), [&](const Surface& s) {

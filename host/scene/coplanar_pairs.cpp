@@ -17,8 +17,7 @@ struct Box {
 };
 
 // Every vertex of `b` within `tolerance` of a's plane.
-bool on_plane_of(const PlanarFace& a, const PlanarFace& b, const std::vector<glm::dvec3>& positions,
-                 double tolerance) {
+bool on_plane_of(const PlanarFace& a, const PlanarFace& b, const std::vector<glm::dvec3>& positions, double tolerance) {
   const glm::dvec3 origin = positions[static_cast<std::size_t>(a.vertices[0])];
   for (int v : b.vertices) {
     if (std::abs(glm::dot(positions[static_cast<std::size_t>(v)] - origin, a.normal)) > tolerance) return false;
@@ -28,8 +27,8 @@ bool on_plane_of(const PlanarFace& a, const PlanarFace& b, const std::vector<glm
 
 }  // namespace
 
-std::vector<std::pair<int, int>> coplanar_pairs(const std::vector<PlanarFace>& faces,
-                                                const std::vector<glm::dvec3>& positions, double tolerance) {
+std::vector<std::pair<int, int>> coplanar_pairs(const std::vector<PlanarFace>& faces, const std::vector<glm::dvec3>& positions,
+                                                double tolerance) {
   std::vector<Box> boxes(faces.size());
   for (std::size_t i = 0; i < faces.size(); ++i) {
     for (int v : faces[i].vertices) {
@@ -39,9 +38,8 @@ std::vector<std::pair<int, int>> coplanar_pairs(const std::vector<PlanarFace>& f
   }
   std::vector<int> order(faces.size());
   std::iota(order.begin(), order.end(), 0);
-  std::sort(order.begin(), order.end(), [&](int a, int b) {
-    return boxes[static_cast<std::size_t>(a)].min.x < boxes[static_cast<std::size_t>(b)].min.x;
-  });
+  std::sort(order.begin(), order.end(),
+            [&](int a, int b) { return boxes[static_cast<std::size_t>(a)].min.x < boxes[static_cast<std::size_t>(b)].min.x; });
 
   // Normals within about 0.1° of parallel (or antiparallel); then every vertex on the other's plane.
   constexpr double parallel = 1.0 - 1e-6;

@@ -13,7 +13,7 @@
 namespace radbake::scene {
 
 // (i, j) with i < j, sorted; faces already dropped are left out.
-std::vector<std::pair<int, int>> coplanar_pairs(const std::vector<PlanarFace>& faces,
-                                                const std::vector<glm::dvec3>& positions, double tolerance);
+std::vector<std::pair<int, int>> coplanar_pairs(const std::vector<PlanarFace>& faces, const std::vector<glm::dvec3>& positions,
+                                                double tolerance);
 
 }  // namespace radbake::scene

@@ -6,9 +6,7 @@ namespace radbake::scene {
 
 namespace {
 
-std::string located(const std::string& file, int line) {
-  return line > 0 ? file + ":" + std::to_string(line) : file;
-}
+std::string located(const std::string& file, int line) { return line > 0 ? file + ":" + std::to_string(line) : file; }
 
 }  // namespace
 
@@ -24,14 +22,10 @@ const char* to_string(Action action) {
 }
 
 std::string to_string(const Diagnostic& diagnostic) {
-  return located(diagnostic.file, diagnostic.line) + ": " + to_string(diagnostic.action) + ": " +
-         diagnostic.message;
+  return located(diagnostic.file, diagnostic.line) + ": " + to_string(diagnostic.action) + ": " + diagnostic.message;
 }
 
 SceneError::SceneError(std::string file, int line, std::string reason)
-    : std::runtime_error(located(file, line) + ": " + reason),
-      file_(std::move(file)),
-      line_(line),
-      reason_(std::move(reason)) {}
+    : std::runtime_error(located(file, line) + ": " + reason), file_(std::move(file)), line_(line), reason_(std::move(reason)) {}
 
 }  // namespace radbake::scene

@@ -115,16 +115,16 @@ struct Reader {
       }
       if (size == 4) std::memcpy(&value, data + i * stride, 4);
       if (value >= vertex_count) {
-        throw SceneError(file, 0, where + ": index " + std::to_string(value) + " (at " + std::to_string(i) +
-                                      ") is out of range (" + std::to_string(vertex_count) + " vertices)");
+        throw SceneError(file, 0,
+                         where + ": index " + std::to_string(value) + " (at " + std::to_string(i) + ") is out of range (" +
+                             std::to_string(vertex_count) + " vertices)");
       }
       out_indices.push_back(value);
     }
     return out_indices;
   }
 
-  void primitive(const tinygltf::Primitive& p, const glm::dmat4& world, const std::string& where,
-                 const std::string& object) {
+  void primitive(const tinygltf::Primitive& p, const glm::dmat4& world, const std::string& where, const std::string& object) {
     const int mode = p.mode < 0 ? TINYGLTF_MODE_TRIANGLES : p.mode;
     if (mode != TINYGLTF_MODE_TRIANGLES && mode != TINYGLTF_MODE_TRIANGLE_STRIP && mode != TINYGLTF_MODE_TRIANGLE_FAN) {
       out.push_back({file, 0, Action::noted, where + ": points or lines ignored, only triangles have area"});
@@ -172,7 +172,8 @@ struct Reader {
   static glm::dmat4 local_matrix(const tinygltf::Node& node) {
     if (node.matrix.size() == 16) return glm::make_mat4(node.matrix.data());  // column-major, as glTF
     glm::dmat4 m(1.0);
-    if (node.translation.size() == 3) m = glm::translate(m, glm::dvec3(node.translation[0], node.translation[1], node.translation[2]));
+    if (node.translation.size() == 3)
+      m = glm::translate(m, glm::dvec3(node.translation[0], node.translation[1], node.translation[2]));
     if (node.rotation.size() == 4) {
       m = m * glm::mat4_cast(glm::dquat(node.rotation[3], node.rotation[0], node.rotation[1], node.rotation[2]));
     }

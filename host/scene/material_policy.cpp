@@ -20,15 +20,17 @@ bool finite(const glm::dvec3& c) { return std::isfinite(c.x) && std::isfinite(c.
 
 }  // namespace
 
-void apply_material_policy(std::vector<RawMaterial>& materials, const std::vector<bool>& used,
-                           double max_reflectance, Diagnostics& out) {
+void apply_material_policy(std::vector<RawMaterial>& materials, const std::vector<bool>& used, double max_reflectance,
+                           Diagnostics& out) {
   for (std::size_t m = 0; m < materials.size(); ++m) {
     RawMaterial& raw = materials[m];
     Material& mat = raw.material;
     const std::string name = "material '" + mat.name + "'";
     const std::string unused = used[m] ? "" : " (no face uses it)";
-    if (!finite(mat.reflectance)) throw SceneError(raw.file, raw.line, name + ": reflectance " + rgb(mat.reflectance) + " is not a number");
-    if (!finite(mat.emission)) throw SceneError(raw.file, raw.line, name + ": emission " + rgb(mat.emission) + " is not a number");
+    if (!finite(mat.reflectance))
+      throw SceneError(raw.file, raw.line, name + ": reflectance " + rgb(mat.reflectance) + " is not a number");
+    if (!finite(mat.emission))
+      throw SceneError(raw.file, raw.line, name + ": emission " + rgb(mat.emission) + " is not a number");
 
     const glm::dvec3 clamped = glm::clamp(mat.reflectance, glm::dvec3(0.0), glm::dvec3(max_reflectance));
     if (glm::any(glm::greaterThanEqual(mat.reflectance, glm::dvec3(max_reflectance)))) {
@@ -37,8 +39,7 @@ void apply_material_policy(std::vector<RawMaterial>& materials, const std::vecto
       std::snprintf(limit, sizeof limit, "%.6g", max_reflectance);
       out.push_back({raw.file, raw.line, Action::fixed,
                      name + ": reflectance " + rgb(mat.reflectance) + " has a channel of " + limit +
-                         " or more, which would reflect all light and never converge; clamped to " + rgb(clamped) +
-                         unused});
+                         " or more, which would reflect all light and never converge; clamped to " + rgb(clamped) + unused});
     }
     if (glm::any(glm::lessThan(mat.reflectance, glm::dvec3(0.0)))) {
       out.push_back({raw.file, raw.line, Action::fixed,

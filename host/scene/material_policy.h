@@ -10,7 +10,7 @@
 namespace radbake::scene {
 
 // `used[m]`: some face uses material m (an unused material is still clamped, and said to be unused).
-void apply_material_policy(std::vector<RawMaterial>& materials, const std::vector<bool>& used,
-                           double max_reflectance, Diagnostics& out);
+void apply_material_policy(std::vector<RawMaterial>& materials, const std::vector<bool>& used, double max_reflectance,
+                           Diagnostics& out);
 
 }  // namespace radbake::scene

@@ -55,7 +55,8 @@ TriangleMesh triangulate_surface(const Surface& surface, const std::vector<glm::
     const auto triangles = triangulate(flat);
     if (triangles.empty()) throw std::invalid_argument("a face of surface '" + surface.name + "' cannot be triangulated");
     for (const auto& t : triangles) {
-      mesh.triangles.push_back({v[static_cast<std::size_t>(t[0])], v[static_cast<std::size_t>(t[1])], v[static_cast<std::size_t>(t[2])]});
+      mesh.triangles.push_back(
+          {v[static_cast<std::size_t>(t[0])], v[static_cast<std::size_t>(t[1])], v[static_cast<std::size_t>(t[2])]});
     }
   }
   mesh.positions = std::move(local.positions);
@@ -135,9 +136,11 @@ PatchMesh mesh_scene(const Scene& scene, const MeshOptions& options) {
       }
       const QuadGrid grid = grid_quads(local.positions, local_quads, mesh.patch_size);
       const int base = append_positions(mesh, grid.positions, id);
-      for (const auto& q : grid.quads) add_patch(mesh, {q[0] + base, q[1] + base, q[2] + base, q[3] + base}, id, surface.material);
+      for (const auto& q : grid.quads)
+        add_patch(mesh, {q[0] + base, q[1] + base, q[2] + base, q[3] + base}, id, surface.material);
     } else {
-      const TriangleMesh refined = refine_triangles(triangulate_surface(surface, scene.positions), kTriangleEdgeFactor * mesh.patch_size * kPatchSizeSlack);
+      const TriangleMesh refined = refine_triangles(triangulate_surface(surface, scene.positions),
+                                                    kTriangleEdgeFactor * mesh.patch_size * kPatchSizeSlack);
       const int base = append_positions(mesh, refined.positions, id);
       for (const auto& t : refined.triangles) add_patch(mesh, {t[0] + base, t[1] + base, t[2] + base}, id, surface.material);
     }

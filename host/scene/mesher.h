@@ -4,8 +4,8 @@
 //   each wall of the Cornell box 16 × 16 (the 1,280-patch open shell).
 // - A surface made of convex quads (a wall, the Cornell ceiling around its light, a glTF wall of
 //   two triangles that pair into one) becomes a grid of quads: every quad edge is cut into
-//   ceil(length / patch_size) pieces (1% slack: see kPatchSizeSlack in scene/quad_grid.h), and opposite edges of a quad — hence every edge of a strip
-//   of quads across the surface — get the same count, so neighbouring quads meet vertex to vertex.
+//   ceil(length / patch_size) pieces (1% slack: see kPatchSizeSlack in scene/quad_grid.h), and opposite edges of a quad — hence
+//   every edge of a strip of quads across the surface — get the same count, so neighbouring quads meet vertex to vertex.
 // - Any other surface (triangles, n-gons, the two triangles of a split non-planar wall) is
 //   triangulated and refined by longest-edge bisection (Rivara), which stays conforming, until no
 //   edge is longer than √2 × patch_size (with the same 1% slack): a triangle patch is at most half
@@ -39,12 +39,12 @@ double default_patch_size(const Scene& scene);
 
 struct Patch {
   std::array<int, 4> vertices{-1, -1, -1, -1};  // into PatchMesh::positions, counter-clockwise from the front
-  int vertex_count = 0;                          // 3 or 4; vertices[3] is -1 for a triangle
-  int surface = 0;                               // into Scene::surfaces
-  int material = 0;                              // into Scene::materials
-  double area = 0.0;                             // scene units²
-  glm::dvec3 centroid{0.0};                      // the area centroid
-  glm::dvec3 normal{0.0};                        // unit
+  int vertex_count = 0;                         // 3 or 4; vertices[3] is -1 for a triangle
+  int surface = 0;                              // into Scene::surfaces
+  int material = 0;                             // into Scene::materials
+  double area = 0.0;                            // scene units²
+  glm::dvec3 centroid{0.0};                     // the area centroid
+  glm::dvec3 normal{0.0};                       // unit
 };
 
 // A face of an occluder surface, uncut.

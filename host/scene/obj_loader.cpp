@@ -36,8 +36,8 @@ void report_unused_vertices(const std::string& file, const ObjScan& scan, Diagno
   for (const auto& [section, count] : unused_in) {
     const ObjScan::Section& s = scan.sections[static_cast<std::size_t>(section)];
     out.push_back({file, s.line, Action::warned,
-                   "object " + object_label(s.name) + ": " + std::to_string(count) +
-                       (count == 1 ? " vertex" : " vertices") + " that no face uses (nothing to mesh there): ignored"});
+                   "object " + object_label(s.name) + ": " + std::to_string(count) + (count == 1 ? " vertex" : " vertices") +
+                       " that no face uses (nothing to mesh there): ignored"});
   }
 }
 
@@ -60,8 +60,7 @@ RawScene load_obj(const std::filesystem::path& path, Diagnostics& out) {
     std::ifstream mtl_in(mtl);
     if (!mtl_in) {
       out.push_back({file, library.line, Action::warned,
-                     "material library '" + library.name + "' is not there (" + mtl.string() +
-                         "): its materials are missing"});
+                     "material library '" + library.name + "' is not there (" + mtl.string() + "): its materials are missing"});
       continue;
     }
     for (const auto& [name, line] : scan_mtl_definitions(mtl_in)) definitions.emplace(name, std::make_pair(mtl.string(), line));
@@ -80,8 +79,9 @@ RawScene load_obj(const std::filesystem::path& path, Diagnostics& out) {
     raw.positions.emplace_back(attrib.vertices[v], attrib.vertices[v + 1], attrib.vertices[v + 2]);
   }
   if (static_cast<int>(raw.positions.size()) != scan.vertex_count) {
-    throw SceneError(file, 0, "tinyobjloader read " + std::to_string(raw.positions.size()) + " vertices where the text has " +
-                                  std::to_string(scan.vertex_count));
+    throw SceneError(file, 0,
+                     "tinyobjloader read " + std::to_string(raw.positions.size()) + " vertices where the text has " +
+                         std::to_string(scan.vertex_count));
   }
 
   std::set<std::string> defined;
@@ -142,8 +142,7 @@ RawScene load_obj(const std::filesystem::path& path, Diagnostics& out) {
   report_unused_vertices(file, scan, out);
   if (scan.ignored_statements > 0) {
     out.push_back({file, scan.first_ignored_line, Action::noted,
-                   std::to_string(scan.ignored_statements) +
-                       " line or point statements ignored: only faces have area to solve"});
+                   std::to_string(scan.ignored_statements) + " line or point statements ignored: only faces have area to solve"});
   }
   return raw;
 }

@@ -82,8 +82,7 @@ ObjScan scan_obj(const std::string& file, std::istream& text) {
     } else if (keyword == "f") {
       const std::size_t count = tokens.size() - 1;
       if (count < 3) {
-        throw SceneError(file, line_number,
-                         "a face needs at least 3 vertices; this one has " + std::to_string(count));
+        throw SceneError(file, line_number, "a face needs at least 3 vertices; this one has " + std::to_string(count));
       }
       std::vector<int> resolved;
       for (std::size_t k = 1; k < tokens.size(); ++k) {

@@ -27,9 +27,9 @@ struct ObjScan {
   std::vector<std::vector<int>> face_vertices;  // [face] → 0-based vertex indices, resolved
   std::vector<int> vertex_section;              // [vertex] → index into sections
   std::vector<Section> sections;
-  std::vector<Reference> material_libraries;    // `mtllib` names, each with its line
-  std::map<std::string, int> first_usemtl_line; // material name → first `usemtl` naming it
-  int ignored_statements = 0;                   // `l` and `p`: not surfaces
+  std::vector<Reference> material_libraries;     // `mtllib` names, each with its line
+  std::map<std::string, int> first_usemtl_line;  // material name → first `usemtl` naming it
+  int ignored_statements = 0;                    // `l` and `p`: not surfaces
   int first_ignored_line = 0;
 };
 

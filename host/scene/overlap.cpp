@@ -15,8 +15,7 @@ namespace {
 using Triangle2 = std::array<glm::dvec2, 3>;
 
 // The face as counter-clockwise triangles in `frame` (its own orientation may be the opposite one).
-std::vector<Triangle2> triangles_in(const PlanarFace& face, const std::vector<glm::dvec3>& positions,
-                                    const PlaneFrame& frame) {
+std::vector<Triangle2> triangles_in(const PlanarFace& face, const std::vector<glm::dvec3>& positions, const PlaneFrame& frame) {
   std::vector<glm::dvec2> polygon;
   for (int v : face.vertices) polygon.push_back(frame.project(positions[static_cast<std::size_t>(v)]));
   if (signed_area(polygon) < 0.0) std::reverse(polygon.begin(), polygon.end());

@@ -41,8 +41,7 @@ glm::dvec3 unit_normal(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec
 
 // A non-planar quad's two splits: along 0–2 or along 1–3. The better one folds less (its two
 // triangle normals agree more); a near tie goes to the shorter diagonal (better-shaped triangles).
-std::vector<std::vector<int>> split_quad(const std::vector<int>& q, const std::vector<glm::dvec3>& p,
-                                         std::string& along) {
+std::vector<std::vector<int>> split_quad(const std::vector<int>& q, const std::vector<glm::dvec3>& p, std::string& along) {
   const std::vector<std::vector<int>> split02{{q[0], q[1], q[2]}, {q[0], q[2], q[3]}};
   const std::vector<std::vector<int>> split13{{q[0], q[1], q[3]}, {q[1], q[2], q[3]}};
   const double fold02 = glm::dot(unit_normal(p[0], p[1], p[2]), unit_normal(p[0], p[2], p[3]));
@@ -56,8 +55,7 @@ std::vector<std::vector<int>> split_quad(const std::vector<int>& q, const std::v
 }  // namespace
 
 std::vector<PlanarFace> make_planar_faces(const RawScene& raw, const std::vector<int>& weld_index,
-                                          const std::vector<glm::dvec3>& positions, double tolerance,
-                                          Diagnostics& out) {
+                                          const std::vector<glm::dvec3>& positions, double tolerance, Diagnostics& out) {
   std::vector<PlanarFace> faces;
   // Smaller than a square of the tolerance's side: nothing to see, nothing to solve.
   const double extent_area_floor = tolerance * tolerance;
@@ -121,9 +119,9 @@ std::vector<PlanarFace> make_planar_faces(const RawScene& raw, const std::vector
                           vertices[static_cast<std::size_t>(t[2])]});
       }
     }
-    std::string message = rf.where + " is not planar: a vertex lies " + number(deviation) +
-                          " units from its mean plane (" + number(100.0 * deviation / diameter(points)) +
-                          "% of its size); split into " + std::to_string(pieces.size()) + " triangles";
+    std::string message = rf.where + " is not planar: a vertex lies " + number(deviation) + " units from its mean plane (" +
+                          number(100.0 * deviation / diameter(points)) + "% of its size); split into " +
+                          std::to_string(pieces.size()) + " triangles";
     if (!along.empty()) message += " along the diagonal between its vertices " + along;
     out.push_back({raw.source, rf.line, Action::fixed, message});
     for (auto& piece : pieces) {

@@ -18,8 +18,8 @@ struct PlanarFace {
   int line = 0;
   std::string object;
   std::string where;
-  int origin = 0;      // the raw face it came from: the triangles of one split polygon share it
-  bool split = false;  // a triangle of a non-planar polygon
+  int origin = 0;          // the raw face it came from: the triangles of one split polygon share it
+  bool split = false;      // a triangle of a non-planar polygon
   glm::dvec3 normal{0.0};  // unit
   double area = 0.0;
   bool dropped = false;
@@ -27,7 +27,6 @@ struct PlanarFace {
 
 // `tolerance` in scene units (the relative option times the extent).
 std::vector<PlanarFace> make_planar_faces(const RawScene& raw, const std::vector<int>& weld_index,
-                                          const std::vector<glm::dvec3>& positions, double tolerance,
-                                          Diagnostics& out);
+                                          const std::vector<glm::dvec3>& positions, double tolerance, Diagnostics& out);
 
 }  // namespace radbake::scene

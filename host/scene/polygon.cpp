@@ -12,9 +12,7 @@ namespace {
 
 double cross2(const glm::dvec2& a, const glm::dvec2& b) { return a.x * b.y - a.y * b.x; }
 
-double orientation(const glm::dvec2& a, const glm::dvec2& b, const glm::dvec2& c) {
-  return cross2(b - a, c - a);
-}
+double orientation(const glm::dvec2& a, const glm::dvec2& b, const glm::dvec2& c) { return cross2(b - a, c - a); }
 
 // Closed segments ab and cd share a point.
 bool segments_touch(const glm::dvec2& a, const glm::dvec2& b, const glm::dvec2& c, const glm::dvec2& d) {
@@ -23,11 +21,9 @@ bool segments_touch(const glm::dvec2& a, const glm::dvec2& b, const glm::dvec2& 
   const double o1 = orientation(a, b, c), o2 = orientation(a, b, d);
   const double o3 = orientation(c, d, a), o4 = orientation(c, d, b);
   auto on_segment = [](const glm::dvec2& p, const glm::dvec2& q, const glm::dvec2& r) {
-    return std::min(p.x, q.x) <= r.x && r.x <= std::max(p.x, q.x) && std::min(p.y, q.y) <= r.y &&
-           r.y <= std::max(p.y, q.y);
+    return std::min(p.x, q.x) <= r.x && r.x <= std::max(p.x, q.x) && std::min(p.y, q.y) <= r.y && r.y <= std::max(p.y, q.y);
   };
-  if (((o1 > eps && o2 < -eps) || (o1 < -eps && o2 > eps)) &&
-      ((o3 > eps && o4 < -eps) || (o3 < -eps && o4 > eps))) {
+  if (((o1 > eps && o2 < -eps) || (o1 < -eps && o2 > eps)) && ((o3 > eps && o4 < -eps) || (o3 < -eps && o4 > eps))) {
     return true;
   }
   return (std::abs(o1) <= eps && on_segment(a, b, c)) || (std::abs(o2) <= eps && on_segment(a, b, d)) ||
@@ -195,8 +191,7 @@ double triangle_overlap_area(const std::array<glm::dvec2, 3>& a, const std::arra
   return subject.size() < 3 ? 0.0 : std::max(0.0, signed_area(subject));
 }
 
-std::optional<double> point_inside_segment(const glm::dvec3& p, const glm::dvec3& a, const glm::dvec3& b,
-                                           double tolerance) {
+std::optional<double> point_inside_segment(const glm::dvec3& p, const glm::dvec3& a, const glm::dvec3& b, double tolerance) {
   const glm::dvec3 ab = b - a;
   const double len2 = glm::dot(ab, ab);
   if (len2 == 0.0) return std::nullopt;

@@ -51,7 +51,6 @@ std::vector<std::array<int, 3>> triangulate(const std::vector<glm::dvec2>& polyg
 double triangle_overlap_area(const std::array<glm::dvec2, 3>& a, const std::array<glm::dvec2, 3>& b);
 
 // Where p lies strictly inside segment ab, within `tolerance` of it: the parameter in (0, 1).
-std::optional<double> point_inside_segment(const glm::dvec3& p, const glm::dvec3& a, const glm::dvec3& b,
-                                           double tolerance);
+std::optional<double> point_inside_segment(const glm::dvec3& p, const glm::dvec3& a, const glm::dvec3& b, double tolerance);
 
 }  // namespace radbake::scene

@@ -15,8 +15,7 @@ int pieces_for(double length, double patch_size) {
   return std::max(1, static_cast<int>(std::ceil(length / (patch_size * kPatchSizeSlack))));
 }
 
-QuadGrid grid_quads(const std::vector<glm::dvec3>& corners, const std::vector<std::array<int, 4>>& quads,
-                    double patch_size) {
+QuadGrid grid_quads(const std::vector<glm::dvec3>& corners, const std::vector<std::array<int, 4>>& quads, double patch_size) {
   // Edges, and for each quad its four edge ids: e_k runs from corner k to corner k+1.
   std::unordered_map<std::uint64_t, int> edge_id;
   std::vector<std::array<int, 2>> edge_ends;  // (first, second) vertex, by position
@@ -39,7 +38,8 @@ QuadGrid grid_quads(const std::vector<glm::dvec3>& corners, const std::vector<st
   std::vector<int> parent(edge_ends.size());
   std::iota(parent.begin(), parent.end(), 0);
   auto find = [&](int x) {
-    while (parent[static_cast<std::size_t>(x)] != x) x = parent[static_cast<std::size_t>(x)] = parent[static_cast<std::size_t>(parent[static_cast<std::size_t>(x)])];
+    while (parent[static_cast<std::size_t>(x)] != x)
+      x = parent[static_cast<std::size_t>(x)] = parent[static_cast<std::size_t>(parent[static_cast<std::size_t>(x)])];
     return x;
   };
   for (const auto& e : quad_edges) {
@@ -48,7 +48,8 @@ QuadGrid grid_quads(const std::vector<glm::dvec3>& corners, const std::vector<st
   }
   std::vector<double> longest(edge_ends.size(), 0.0);
   for (std::size_t e = 0; e < edge_ends.size(); ++e) {
-    const double length = glm::length(corners[static_cast<std::size_t>(edge_ends[e][1])] - corners[static_cast<std::size_t>(edge_ends[e][0])]);
+    const double length = glm::length(corners[static_cast<std::size_t>(edge_ends[e][1])] -
+                                      corners[static_cast<std::size_t>(edge_ends[e][0])]);
     double& l = longest[static_cast<std::size_t>(find(static_cast<int>(e)))];
     l = std::max(l, length);
   }
@@ -72,7 +73,8 @@ QuadGrid grid_quads(const std::vector<glm::dvec3>& corners, const std::vector<st
   auto along = [&](int e, int from, int s) {
     const auto& pts = edge_points[static_cast<std::size_t>(e)];
     const int n = static_cast<int>(pts.size()) - 1;
-    return from == edge_ends[static_cast<std::size_t>(e)][0] ? pts[static_cast<std::size_t>(s)] : pts[static_cast<std::size_t>(n - s)];
+    return from == edge_ends[static_cast<std::size_t>(e)][0] ? pts[static_cast<std::size_t>(s)]
+                                                             : pts[static_cast<std::size_t>(n - s)];
   };
 
   for (std::size_t q = 0; q < quads.size(); ++q) {

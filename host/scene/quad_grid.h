@@ -14,12 +14,11 @@
 namespace radbake::scene {
 
 struct QuadGrid {
-  std::vector<glm::dvec3> positions;          // the input corners first, then the new points
-  std::vector<std::array<int, 4>> quads;      // counter-clockwise like their quad
+  std::vector<glm::dvec3> positions;      // the input corners first, then the new points
+  std::vector<std::array<int, 4>> quads;  // counter-clockwise like their quad
 };
 
-QuadGrid grid_quads(const std::vector<glm::dvec3>& corners, const std::vector<std::array<int, 4>>& quads,
-                    double patch_size);
+QuadGrid grid_quads(const std::vector<glm::dvec3>& corners, const std::vector<std::array<int, 4>>& quads, double patch_size);
 
 // A patch edge may exceed the target size by this factor. Real walls are rarely exact: the
 // measured Cornell floor's slanted side is 559.209 mm, and at 559.2 / 16 it should still cut 16

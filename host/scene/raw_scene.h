@@ -16,10 +16,10 @@ namespace radbake::scene {
 using Diagnostics = std::vector<Diagnostic>;
 
 struct RawMaterial {
-  Material material;  // as the file gives it, before clamping
-  std::string file;   // where it is defined (the MTL file; the glTF file)
-  int line = 0;       // its `newmtl` line; 0 for glTF
-  std::string remark; // an aside for an occluder report, e.g. that the file makes it specular
+  Material material;   // as the file gives it, before clamping
+  std::string file;    // where it is defined (the MTL file; the glTF file)
+  int line = 0;        // its `newmtl` line; 0 for glTF
+  std::string remark;  // an aside for an occluder report, e.g. that the file makes it specular
 };
 
 struct RawFace {

@@ -7,13 +7,10 @@
 
 namespace radbake::scene {
 
-bool Material::occluder_only() const {
-  return reflectance == glm::dvec3(0.0) && emission == glm::dvec3(0.0);
-}
+bool Material::occluder_only() const { return reflectance == glm::dvec3(0.0) && emission == glm::dvec3(0.0); }
 
 bool Material::grey() const {
-  return reflectance.x == reflectance.y && reflectance.y == reflectance.z &&
-         emission.x == emission.y && emission.y == emission.z;
+  return reflectance.x == reflectance.y && reflectance.y == reflectance.z && emission.x == emission.y && emission.y == emission.z;
 }
 
 Bounds Scene::bounds() const {

@@ -69,8 +69,8 @@ struct Bounds {
 };
 
 struct Scene {
-  std::string source;                  // the path as given to load_scene
-  std::vector<glm::dvec3> positions;   // scene units, shared by faces within a surface
+  std::string source;                 // the path as given to load_scene
+  std::vector<glm::dvec3> positions;  // scene units, shared by faces within a surface
   std::vector<Material> materials;
   std::vector<Surface> surfaces;
   std::optional<Camera> camera;

@@ -44,8 +44,8 @@ struct Insertion {
 };
 
 // Vertices of `other` that lie inside an edge of `face`: [edge] → sorted insertions.
-void find_t_junctions(const PlanarFace& face, const PlanarFace& other, const std::vector<glm::dvec3>& positions,
-                      double tolerance, std::map<std::size_t, std::set<Insertion>>& into) {
+void find_t_junctions(const PlanarFace& face, const PlanarFace& other, const std::vector<glm::dvec3>& positions, double tolerance,
+                      std::map<std::size_t, std::set<Insertion>>& into) {
   const std::size_t n = face.vertices.size();
   for (int w : other.vertices) {
     if (std::find(face.vertices.begin(), face.vertices.end(), w) != face.vertices.end()) continue;
@@ -63,8 +63,7 @@ void find_t_junctions(const PlanarFace& face, const PlanarFace& other, const std
 
 std::vector<Surface> group_surfaces(std::vector<PlanarFace>& faces, const std::vector<glm::dvec3>& positions,
                                     const std::vector<std::pair<int, int>>& coplanar, double tolerance,
-                                    const std::vector<Material>& materials, const std::string& file,
-                                    Diagnostics& out) {
+                                    const std::vector<Material>& materials, const std::string& file, Diagnostics& out) {
   // T-junctions between coplanar faces of one material: insert the vertex into the edge.
   std::vector<std::map<std::size_t, std::set<Insertion>>> insertions(faces.size());
   for (const auto& [i, j] : coplanar) {
@@ -89,8 +88,7 @@ std::vector<Surface> group_surfaces(std::vector<PlanarFace>& faces, const std::v
     }
     faces[f].vertices = std::move(vertices);
     out.push_back({file, faces[f].line, Action::fixed,
-                   faces[f].where + ": " + std::to_string(added) +
-                       (added == 1 ? " vertex" : " vertices") +
+                   faces[f].where + ": " + std::to_string(added) + (added == 1 ? " vertex" : " vertices") +
                        " of coplanar neighbours lie on its edges; inserted, so the surface has no T-junction"});
   }
 
@@ -142,8 +140,7 @@ std::vector<Surface> group_surfaces(std::vector<PlanarFace>& faces, const std::v
         face.normal = -face.normal;
         out.push_back({file, face.line, Action::fixed,
                        face.where + " faces the other way from the coplanar faces it shares edges with (material '" +
-                           materials[static_cast<std::size_t>(face.material)].name +
-                           "'): reversed winding, flipped"});
+                           materials[static_cast<std::size_t>(face.material)].name + "'): reversed winding, flipped"});
       }
       weighted += face.area * face.normal;
       surface.area += face.area;

@@ -19,7 +19,6 @@ namespace radbake::scene {
 
 std::vector<Surface> group_surfaces(std::vector<PlanarFace>& faces, const std::vector<glm::dvec3>& positions,
                                     const std::vector<std::pair<int, int>>& coplanar, double tolerance,
-                                    const std::vector<Material>& materials, const std::string& file,
-                                    Diagnostics& out);
+                                    const std::vector<Material>& materials, const std::string& file, Diagnostics& out);
 
 }  // namespace radbake::scene

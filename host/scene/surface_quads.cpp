@@ -63,14 +63,16 @@ std::optional<std::vector<std::array<int, 4>>> surface_as_quads(const Surface& s
   std::unordered_map<std::uint64_t, std::vector<int>> across;
   for (int f : triangles) {
     const auto& v = surface.faces[static_cast<std::size_t>(f)].vertices;
-    for (int e = 0; e < 3; ++e) across[key_of(v[static_cast<std::size_t>(e)], v[static_cast<std::size_t>((e + 1) % 3)])].push_back(f);
+    for (int e = 0; e < 3; ++e)
+      across[key_of(v[static_cast<std::size_t>(e)], v[static_cast<std::size_t>((e + 1) % 3)])].push_back(f);
   }
   std::unordered_map<int, bool> paired;
   for (int f : triangles) {
     if (paired[f]) continue;
     const auto& t = surface.faces[static_cast<std::size_t>(f)].vertices;
     const int e = longest_edge(t, positions);
-    const int p = t[static_cast<std::size_t>(e)], q = t[static_cast<std::size_t>((e + 1) % 3)], r = t[static_cast<std::size_t>((e + 2) % 3)];
+    const int p = t[static_cast<std::size_t>(e)], q = t[static_cast<std::size_t>((e + 1) % 3)],
+              r = t[static_cast<std::size_t>((e + 2) % 3)];
     int partner = -1;
     for (int g : across[key_of(p, q)]) {
       if (g != f && !paired[g]) partner = g;

@@ -15,7 +15,6 @@ namespace radbake::scene {
 
 // Quads with scene vertex indices, counter-clockwise; empty if any face stays a triangle or is
 // not a convex quad.
-std::optional<std::vector<std::array<int, 4>>> surface_as_quads(const Surface& surface,
-                                                                const std::vector<glm::dvec3>& positions);
+std::optional<std::vector<std::array<int, 4>>> surface_as_quads(const Surface& surface, const std::vector<glm::dvec3>& positions);
 
 }  // namespace radbake::scene

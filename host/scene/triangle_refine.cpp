@@ -108,7 +108,8 @@ class Refiner {
   int midpoint(int a, int b) {
     const auto [it, added] = midpoints_.emplace(key_of(a, b), static_cast<int>(mesh_.positions.size()));
     if (added) {
-      mesh_.positions.push_back(0.5 * (mesh_.positions[static_cast<std::size_t>(a)] + mesh_.positions[static_cast<std::size_t>(b)]));
+      mesh_.positions.push_back(0.5 *
+                                (mesh_.positions[static_cast<std::size_t>(a)] + mesh_.positions[static_cast<std::size_t>(b)]));
     }
     return it->second;
   }

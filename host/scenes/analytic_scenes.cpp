@@ -90,8 +90,8 @@ RadiosityProblem asymmetric_scene(int n, int channels, std::uint32_t seed) {
   p.reflectance.resize(static_cast<std::size_t>(n) * channels);
   p.emission.assign(static_cast<std::size_t>(n) * channels, 0.0);
   for (double& r : p.reflectance) r = 0.1 + 0.8 * unit(rng);
-  for (int c = 0; c < channels; ++c) p.emission[c] = 1.0 + c;                      // patch 0 emits
-  p.emission[static_cast<std::size_t>(n - 1) * channels] = 0.25;                 // a dim second emitter
+  for (int c = 0; c < channels; ++c) p.emission[c] = 1.0 + c;     // patch 0 emits
+  p.emission[static_cast<std::size_t>(n - 1) * channels] = 0.25;  // a dim second emitter
   p.validate();
   return p;
 }

@@ -13,8 +13,7 @@ extern char** environ;
 
 namespace radbake {
 
-ChildProcess::ChildProcess(const std::string& path, const std::vector<std::string>& args, int in_fd, int out_fd,
-                           int err_fd) {
+ChildProcess::ChildProcess(const std::string& path, const std::vector<std::string>& args, int in_fd, int out_fd, int err_fd) {
   if (::access(path.c_str(), X_OK) != 0)
     throw TransportError(TransportError::Kind::not_found,
                          path + " is not an executable (build the release preset, or set RADBAKE_EMULATOR)");

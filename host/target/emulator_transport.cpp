@@ -17,9 +17,7 @@ extern char** environ;
 namespace radbake {
 namespace {
 
-[[noreturn]] void fail(TransportError::Kind kind, const std::string& what) {
-  throw TransportError(kind, "emulator: " + what);
-}
+[[noreturn]] void fail(TransportError::Kind kind, const std::string& what) { throw TransportError(kind, "emulator: " + what); }
 
 }  // namespace
 

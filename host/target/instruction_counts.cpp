@@ -85,7 +85,8 @@ ShotInstructions to_instructions(const ShotCounts& counts, double limit) {
     return static_cast<std::int64_t>(nearest);
   };
   out.empty_window = whole(counts.empty_window_ticks);
-  for (std::size_t k = 0; k < counts.shot_ticks.size(); ++k) out.per_shot.push_back(whole(counts.shot_ticks[k]) - out.empty_window);
+  for (std::size_t k = 0; k < counts.shot_ticks.size(); ++k)
+    out.per_shot.push_back(whole(counts.shot_ticks[k]) - out.empty_window);
   if (out.worst_rounding > limit) {
     std::ostringstream what;
     what << "a window is " << out.worst_rounding << " instructions from a whole count (limit " << limit
@@ -98,9 +99,10 @@ ShotInstructions to_instructions(const ShotCounts& counts, double limit) {
 ShotInstructions solve_instructions(const ShotCounts& counts, std::uint32_t shots, double expected_ticks_per_instruction,
                                     const std::string& target) {
   if (counts.shot_ticks.size() != shots || !counts.has_summary || counts.shots != shots)
-    throw std::runtime_error(target + " counted " + std::to_string(counts.shot_ticks.size()) + " shot windows" +
-                             (counts.has_summary ? " and its summary " + std::to_string(counts.shots) + " shots" : " and no summary") +
-                             " for a solve of " + std::to_string(shots) + " shots: the instruction count is broken");
+    throw std::runtime_error(
+        target + " counted " + std::to_string(counts.shot_ticks.size()) + " shot windows" +
+        (counts.has_summary ? " and its summary " + std::to_string(counts.shots) + " shots" : " and no summary") +
+        " for a solve of " + std::to_string(shots) + " shots: the instruction count is broken");
   ShotInstructions out = to_instructions(counts);
   for (std::size_t k = 0; k < out.per_shot.size(); ++k)
     if (out.per_shot[k] < 0)

@@ -31,11 +31,11 @@ ShotCounts parse_shot_counts(std::istream& in, const std::string& where);
 
 struct ShotInstructions {
   double ticks_per_instruction = 0;
-  std::int64_t empty_window = 0;         // instructions of the empty window, taken off every shot
-  std::vector<std::int64_t> per_shot;    // instructions inside session_poll, shot by shot
-  double worst_rounding = 0;             // largest |ticks / r − nearest whole count| over the windows
+  std::int64_t empty_window = 0;       // instructions of the empty window, taken off every shot
+  std::vector<std::int64_t> per_shot;  // instructions inside session_poll, shot by shot
+  double worst_rounding = 0;           // largest |ticks / r − nearest whole count| over the windows
   std::int64_t total() const;
-  double median() const;                 // of per_shot; 0 without shots
+  double median() const;  // of per_shot; 0 without shots
 };
 
 // Throws std::runtime_error when r is at most 2 (rounding could not be exact) or a window is

@@ -65,7 +65,7 @@ std::string hex(std::uint32_t value) {
 
 const std::vector<QemuBoard>& qemu_boards() {
   static const std::vector<QemuBoard> boards{
-      {"m3", "qemu-m3", "lm3s6965evb", "radbake-qemu-m3.elf", 50e6},                // the LM3S6965's PLL, 200 MHz / 4
+      {"m3", "qemu-m3", "lm3s6965evb", "radbake-qemu-m3.elf", 50e6},                 // the LM3S6965's PLL, 200 MHz / 4
       {"microbit", "qemu-microbit", "microbit", "radbake-qemu-microbit.elf", 16e6},  // the nRF51's HFCLK
   };
   return boards;
@@ -107,10 +107,23 @@ QemuMachine::QemuMachine(const QemuTarget& target, QemuOptions options) : board_
   std::uint32_t nonce = 0;
   while (nonce == 0) nonce = entropy();  // 0 would mean "no launcher wrote one"
   const bool counting = !options.counts_file.empty();
-  command_ = {"-M", board_->machine, "-nodefaults", "-display", "none", "-monitor", "none", "-kernel", image_,
-              "-chardev", "socket,id=link,fd=0,server=on,wait=on", "-serial", "chardev:link",
-              "-device", "loader,addr=" + hex(kBootParametersAddress) + ",data=" + hex(nonce) + ",data-len=4",
-              "-device", "loader,addr=" + hex(kBootParametersAddress + 4) + ",data=" + hex(counting ? 1 : 0) + ",data-len=4"};
+  command_ = {"-M",
+              board_->machine,
+              "-nodefaults",
+              "-display",
+              "none",
+              "-monitor",
+              "none",
+              "-kernel",
+              image_,
+              "-chardev",
+              "socket,id=link,fd=0,server=on,wait=on",
+              "-serial",
+              "chardev:link",
+              "-device",
+              "loader,addr=" + hex(kBootParametersAddress) + ",data=" + hex(nonce) + ",data-len=4",
+              "-device",
+              "loader,addr=" + hex(kBootParametersAddress + 4) + ",data=" + hex(counting ? 1 : 0) + ",data-len=4"};
   if (options.icount_shift) command_.insert(command_.end(), {"-icount", "shift=" + std::to_string(*options.icount_shift)});
   if (counting)
     command_.insert(command_.end(), {"-chardev", "file,id=counts,path=" + options.counts_file, "-semihosting-config",

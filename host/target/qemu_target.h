@@ -23,10 +23,10 @@
 namespace radbake {
 
 struct QemuBoard {
-  const char* name;     // as in qemu:NAME
-  const char* folder;   // boards/<folder>, and the cross build's directory name
-  const char* machine;  // qemu-system-arm -M
-  const char* image;    // the ELF the board's build makes
+  const char* name;      // as in qemu:NAME
+  const char* folder;    // boards/<folder>, and the cross build's directory name
+  const char* machine;   // qemu-system-arm -M
+  const char* image;     // the ELF the board's build makes
   double core_clock_hz;  // what its clock driver sets (boards/qemu-*/clock.cpp), which SysTick counts
 };
 

@@ -41,9 +41,9 @@ SolveMode choose_mode(const protocol::HelloReply& target, std::uint16_t n, std::
                              " patches; target '" + name + "' has " + std::to_string(target.arena_bytes));
   if (requested != TargetMode::streaming && fits(resident)) return SolveMode::resident;
   if (fits(streaming)) return SolveMode::streaming;
-  throw std::runtime_error("a scene of " + std::to_string(n) + " patches and " + std::to_string(channels) +
-                           " channels needs " + std::to_string(streaming) + " bytes even streaming; target '" + name +
-                           "' has " + std::to_string(target.arena_bytes) + ": use a larger --patch-size or a bigger board");
+  throw std::runtime_error("a scene of " + std::to_string(n) + " patches and " + std::to_string(channels) + " channels needs " +
+                           std::to_string(streaming) + " bytes even streaming; target '" + name + "' has " +
+                           std::to_string(target.arena_bytes) + ": use a larger --patch-size or a bigger board");
 }
 
 RemoteScene::RemoteScene(TargetLink& link, const QuantisedScene& scene, TargetMode mode, ColumnEncoding encoding)
@@ -91,8 +91,7 @@ std::vector<std::uint8_t> RemoteScene::column_run_payload(std::uint16_t column, 
   const FormFactorColumn f = q.column(column);
   const std::uint16_t max_payload = link_.target().max_payload;
   const auto remaining = static_cast<std::uint16_t>(q.patch_count - offset);
-  protocol::ColumnRun run{column, f.shift, false, offset,
-                          std::min(protocol::mantissas_per_payload(max_payload), remaining)};
+  protocol::ColumnRun run{column, f.shift, false, offset, std::min(protocol::mantissas_per_payload(max_payload), remaining)};
   std::vector<std::uint8_t> payload(max_payload);
   std::uint8_t* body = payload.data() + protocol::kColumnRunHeaderBytes;
   std::size_t body_bytes = 2u * run.count;
@@ -134,7 +133,9 @@ FixedSolveResult RemoteScene::solve(const RemoteSolveOptions& options) {
   const protocol::SolveRequest request{to_fraction_q32(options.tolerance), options.max_shots,
                                        static_cast<std::uint8_t>(options.lookahead ? protocol::kSolveLookahead : 0)};
   protocol::StatusReply status = status_of(link_.request(MessageType::solve, payload_of(request)));
-  const auto report = [&] { if (options.progress) options.progress(status); };
+  const auto report = [&] {
+    if (options.progress) options.progress(status);
+  };
   report();
   const std::uint16_t n = scene_->patch_count;
   // Bounded: every round trip either delivers a run, or the target is shooting (and stops at
@@ -153,13 +154,14 @@ FixedSolveResult RemoteScene::solve(const RemoteSolveOptions& options) {
     report();
   }
   if (status.state != protocol::TargetState::done)
-    throw std::runtime_error(std::string("target '") + link_.target().target_name + "' failed the solve: " +
-                             fw::solver_error_name(static_cast<fw::SolverError>(status.solver_error)));
+    throw std::runtime_error(std::string("target '") + link_.target().target_name +
+                             "' failed the solve: " + fw::solver_error_name(static_cast<fw::SolverError>(status.solver_error)));
 
   FixedSolveResult result;
   result.radiosity_lsb = read_results();
   result.radiosity.resize(result.radiosity_lsb.size());
-  for (std::size_t k = 0; k < result.radiosity.size(); ++k) result.radiosity[k] = result.radiosity_lsb[k] / scene_->radiosity_scale;
+  for (std::size_t k = 0; k < result.radiosity.size(); ++k)
+    result.radiosity[k] = result.radiosity_lsb[k] / scene_->radiosity_scale;
   result.report.shots = status.shots;
   result.report.emitted_power = status.emitted_power;
   result.report.unshot_power = status.unshot_power;
@@ -184,10 +186,11 @@ std::vector<std::uint32_t> RemoteScene::read_results() {
     const Answer a = link_.request(MessageType::read_result,
                                    payload_of(protocol::ResultRequest{static_cast<std::uint16_t>(first), count}));
     protocol::ResultRun run{};
-    if (a.type != MessageType::result || !protocol::decode(a.payload.data(), a.payload.size(), &run) ||
-        run.first != first || run.count != count || run.channels != channels)
+    if (a.type != MessageType::result || !protocol::decode(a.payload.data(), a.payload.size(), &run) || run.first != first ||
+        run.count != count || run.channels != channels)
       throw LinkError("READ_RESULT answered with a malformed or mismatched RESULT");
-    protocol::WireReader r(a.payload.data() + protocol::kResultRunHeaderBytes, a.payload.size() - protocol::kResultRunHeaderBytes);
+    protocol::WireReader r(a.payload.data() + protocol::kResultRunHeaderBytes,
+                           a.payload.size() - protocol::kResultRunHeaderBytes);
     for (std::size_t k = 0; k < std::size_t{count} * channels; ++k) values.push_back(r.u32());
   }
   return values;

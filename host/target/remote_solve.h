@@ -30,7 +30,7 @@ struct RemoteSolveOptions {
   // Choose each shooter one shot early, so that streaming sends the following column while the
   // target shoots (link and solver overlap). The in-process twin is solve_fixed with lookahead.
   bool lookahead = true;
-  ColumnEncoding column_encoding = ColumnEncoding::smallest;  // solve_on_target's RemoteScene
+  ColumnEncoding column_encoding = ColumnEncoding::smallest;   // solve_on_target's RemoteScene
   std::function<void(const protocol::StatusReply&)> progress;  // after every STATUS
 };
 

@@ -35,8 +35,8 @@ const protocol::HelloReply& TargetLink::handshake() {
     throw LinkError(transport_.describe() + " answered HELLO with a malformed " + message_type_name(answer.type));
   if (hello.protocol_version != protocol::kProtocolVersion)
     throw LinkError(std::string("target '") + hello.target_name + "' speaks protocol version " +
-                    std::to_string(hello.protocol_version) + ", this host speaks " +
-                    std::to_string(protocol::kProtocolVersion) + ": update the firmware or the host tool");
+                    std::to_string(hello.protocol_version) + ", this host speaks " + std::to_string(protocol::kProtocolVersion) +
+                    ": update the firmware or the host tool");
   hello_ = hello;
   session_ = hello.session;
   return hello_;
@@ -128,8 +128,8 @@ bool TargetLink::await(std::uint16_t sequence, Answer& answer, std::chrono::stea
     pending_at_ = 0;
     std::size_t n = 0;
     try {
-      n = transport_.read(pending_, std::chrono::duration_cast<std::chrono::milliseconds>(deadline - now) +
-                                        std::chrono::milliseconds(1));
+      n = transport_.read(pending_,
+                          std::chrono::duration_cast<std::chrono::milliseconds>(deadline - now) + std::chrono::milliseconds(1));
     } catch (const TransportError&) {
       pending_.clear();
       throw;

@@ -12,8 +12,7 @@ class Deadline {
  public:
   using Clock = std::chrono::steady_clock;
 
-  explicit Deadline(std::chrono::milliseconds timeout)
-      : end_(Clock::now() + std::max(timeout, std::chrono::milliseconds(0))) {}
+  explicit Deadline(std::chrono::milliseconds timeout) : end_(Clock::now() + std::max(timeout, std::chrono::milliseconds(0))) {}
 
   // Time left, rounded up to whole milliseconds so a wait never ends just short of the deadline.
   std::chrono::milliseconds remaining() const {
@@ -24,13 +23,9 @@ class Deadline {
   bool expired() const { return Clock::now() >= end_; }
 
   // For poll() and hidapi: milliseconds as an int, never negative (negative means "forever").
-  int remaining_ms() const {
-    return static_cast<int>(std::min<long long>(remaining().count(), INT_MAX));
-  }
+  int remaining_ms() const { return static_cast<int>(std::min<long long>(remaining().count(), INT_MAX)); }
   // For libusb, where 0 means "forever": at least 1 ms.
-  unsigned remaining_ms_at_least_one() const {
-    return static_cast<unsigned>(std::max(remaining_ms(), 1));
-  }
+  unsigned remaining_ms_at_least_one() const { return static_cast<unsigned>(std::max(remaining_ms(), 1)); }
 
  private:
   Clock::time_point end_;

@@ -30,9 +30,8 @@ DeviceListing list_devices(const DeviceListOptions& options) {
   if (options.usb) attempt("usb", list_usb_devices);
   if (options.hid) attempt("hid", list_hid_devices);
   if (options.serial) attempt("serial", list_serial_ports);
-  std::sort(listing.devices.begin(), listing.devices.end(), [](const auto& a, const auto& b) {
-    return std::tie(a.transport, a.path) < std::tie(b.transport, b.path);
-  });
+  std::sort(listing.devices.begin(), listing.devices.end(),
+            [](const auto& a, const auto& b) { return std::tie(a.transport, a.path) < std::tie(b.transport, b.path); });
   return listing;
 }
 

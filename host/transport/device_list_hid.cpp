@@ -43,15 +43,13 @@ void list_hid_devices(const DeviceListOptions& options, DeviceListing& listing) 
     candidate.manufacturer = wide_to_utf8(info->manufacturer_string);
     candidate.product = wide_to_utf8(info->product_string);
     candidate.path = info->path;
-    candidate.target = format_target(HidTarget{
-        id, candidate.serial.empty() ? std::nullopt : std::optional<std::string>(candidate.serial)});
+    candidate.target = format_target(
+        HidTarget{id, candidate.serial.empty() ? std::nullopt : std::optional<std::string>(candidate.serial)});
     // Opening a hidraw node sends nothing to the device; it only asks the kernel for access.
     const int error_number = probe_open_errno(candidate.path);
     candidate.openable = error_number == 0;
-    if (error_number == EACCES || error_number == EPERM)
-      candidate.problem = std::string(hid_permission_hint);
-    else if (error_number != 0)
-      candidate.problem = std::string("cannot open: ") + std::strerror(error_number);
+    if (error_number == EACCES || error_number == EPERM) candidate.problem = std::string(hid_permission_hint);
+    else if (error_number != 0) candidate.problem = std::string("cannot open: ") + std::strerror(error_number);
     by_path.emplace(candidate.path, std::move(candidate));
   }
   for (auto& [path, candidate] : by_path) listing.devices.push_back(std::move(candidate));

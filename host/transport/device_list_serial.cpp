@@ -29,8 +29,7 @@ std::optional<std::uint16_t> read_hex_attribute(const fs::path& file) {
   const std::string text = read_attribute(file);
   unsigned value = 0;
   const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value, 16);
-  if (text.empty() || error != std::errc() || end != text.data() + text.size() || value > 0xFFFF)
-    return std::nullopt;
+  if (text.empty() || error != std::errc() || end != text.data() + text.size() || value > 0xFFFF) return std::nullopt;
   return static_cast<std::uint16_t>(value);
 }
 
@@ -85,8 +84,7 @@ void list_serial_ports(const DeviceListOptions& options, DeviceListing& listing)
     candidate.openable = error_number == 0;
     if (error_number == EACCES || error_number == EPERM)
       candidate.problem = "permission denied: join the dialout group or install boards/udev/60-radbake.rules";
-    else if (error_number != 0)
-      candidate.problem = "cannot open " + candidate.path + ": " + std::strerror(error_number);
+    else if (error_number != 0) candidate.problem = "cannot open " + candidate.path + ": " + std::strerror(error_number);
     listing.devices.push_back(std::move(candidate));
   }
 }

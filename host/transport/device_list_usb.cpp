@@ -84,8 +84,8 @@ void list_usb_devices(const DeviceListOptions& options, DeviceListing& listing) 
     } else {
       candidate.problem = std::string("cannot open: ") + libusb_error_name(rc);
     }
-    candidate.target = format_target(UsbTarget{
-        id, candidate.serial.empty() ? std::nullopt : std::optional<std::string>(candidate.serial)});
+    candidate.target = format_target(
+        UsbTarget{id, candidate.serial.empty() ? std::nullopt : std::optional<std::string>(candidate.serial)});
     listing.devices.push_back(std::move(candidate));
   }
 }

@@ -65,9 +65,8 @@ Candidate choose(const HidTarget& target, const std::string& name) {
       if (!listing.empty()) listing += ", ";
       listing += c.path + " (serial " + c.serial + ")";
     }
-    throw std::invalid_argument(name + ": " + std::to_string(found.size()) + " HID interfaces " + id +
-                                " match: " + listing + "; add the serial, e.g. hid:" + id + ":" +
-                                found.front().serial);
+    throw std::invalid_argument(name + ": " + std::to_string(found.size()) + " HID interfaces " + id + " match: " + listing +
+                                "; add the serial, e.g. hid:" + id + ":" + found.front().serial);
   }
   if (found.empty()) {
     if (target.serial && !other_serials.empty()) {
@@ -77,8 +76,7 @@ Candidate choose(const HidTarget& target, const std::string& name) {
         serials += s;
       }
       throw TransportError(TransportError::Kind::not_found,
-                           name + ": no HID device " + id + " has serial '" + *target.serial +
-                               "' (attached: " + serials + ")");
+                           name + ": no HID device " + id + " has serial '" + *target.serial + "' (attached: " + serials + ")");
     }
     throw TransportError(TransportError::Kind::not_found, name + ": no HID device " + id + " is attached");
   }
@@ -106,8 +104,7 @@ HidTransport::~HidTransport() { hid_close(device_); }
 std::string HidTransport::describe() const { return description_; }
 
 void HidTransport::fail(HidOperation operation, int error_number) const {
-  throw hid_failure(operation, error_number, wide_to_utf8(hid_error(device_)), node_exists(path_),
-                    description_, path_);
+  throw hid_failure(operation, error_number, wide_to_utf8(hid_error(device_)), node_exists(path_), description_, path_);
 }
 
 void HidTransport::write(std::span<const std::uint8_t> bytes) {
@@ -122,8 +119,7 @@ void HidTransport::write(std::span<const std::uint8_t> bytes) {
     // Kernels count the report-ID byte or not depending on the path the report takes; fewer than
     // the report itself is a short write either way.
     if (static_cast<std::size_t>(n) < protocol::kHidReportBytes)
-      throw TransportError(TransportError::Kind::io,
-                           description_ + ": short HID write (" + std::to_string(n) + " bytes)");
+      throw TransportError(TransportError::Kind::io, description_ + ": short HID write (" + std::to_string(n) + " bytes)");
   }
 }
 
@@ -152,10 +148,8 @@ std::size_t HidTransport::read(std::span<std::uint8_t> out, std::chrono::millise
       if (!pending_.empty() || filled == out.size()) return filled;
       continue;
     }
-    if (view.status == protocol::HidReportStatus::empty)
-      ++empty_reports_;
-    else
-      ++malformed_reports_;
+    if (view.status == protocol::HidReportStatus::empty) ++empty_reports_;
+    else ++malformed_reports_;
     if (filled == 0 && deadline.expired()) return 0;
   }
 }

@@ -13,8 +13,7 @@ namespace radbake {
 
 bool is_loopback_host(std::string_view host) {
   std::string lower(host);
-  std::transform(lower.begin(), lower.end(), lower.begin(),
-                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  std::transform(lower.begin(), lower.end(), lower.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
   if (lower == "localhost" || lower == "::1" || lower == "[::1]") return true;
   // inet_pton takes only the full dotted-decimal form, so "127.1" or "0x7f.0.0.1" (which
   // inet_aton would accept) are refused rather than second-guessed.

@@ -17,7 +17,7 @@ TransportError::Kind errno_kind(int error_number, LinkPhase phase);
 
 // "serial:/dev/ttyACM0: open: Permission denied — <hint>"; the hint is added for permission errors
 // only (which group or udev rule fixes it) and for EBUSY (who holds the port).
-TransportError errno_error(int error_number, LinkPhase phase, std::string_view target,
-                           std::string_view operation, std::string_view permission_hint = {});
+TransportError errno_error(int error_number, LinkPhase phase, std::string_view target, std::string_view operation,
+                           std::string_view permission_hint = {});
 
 }  // namespace radbake

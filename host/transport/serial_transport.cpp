@@ -43,14 +43,12 @@ UniqueFd open_tty(const std::string& path, const std::string& target, const Seri
   if (!fd) throw errno_error(errno, LinkPhase::opening, target, "open", permission_hint);
   termios tio{};
   if (::tcgetattr(fd.get(), &tio) != 0) {
-    if (errno == ENOTTY)
-      throw TransportError(TransportError::Kind::io, target + ": not a terminal device");
+    if (errno == ENOTTY) throw TransportError(TransportError::Kind::io, target + ": not a terminal device");
     throw errno_error(errno, LinkPhase::opening, target, "tcgetattr");
   }
   // Exclusive, once we know it is a tty: further open()s fail with EBUSY, so no second program
   // can interleave bytes with ours. Root is exempt, so it is a courtesy, not a security measure.
-  if (::ioctl(fd.get(), TIOCEXCL) != 0)
-    throw errno_error(errno, LinkPhase::opening, target, "ioctl(TIOCEXCL)");
+  if (::ioctl(fd.get(), TIOCEXCL) != 0) throw errno_error(errno, LinkPhase::opening, target, "ioctl(TIOCEXCL)");
 
   // Raw: no line editing, no echo, no CR/LF translation, no signals on ^C, 8 data bits.
   ::cfmakeraw(&tio);
@@ -63,8 +61,7 @@ UniqueFd open_tty(const std::string& path, const std::string& target, const Seri
   tio.c_cc[VTIME] = 0;
   ::cfsetispeed(&tio, speed);
   ::cfsetospeed(&tio, speed);
-  if (::tcsetattr(fd.get(), TCSANOW, &tio) != 0)
-    throw errno_error(errno, LinkPhase::opening, target, "tcsetattr");
+  if (::tcsetattr(fd.get(), TCSANOW, &tio) != 0) throw errno_error(errno, LinkPhase::opening, target, "tcsetattr");
   // Bytes left over from an earlier session would be mistaken for replies to this one.
   ::tcflush(fd.get(), TCIOFLUSH);
   return fd;
@@ -74,8 +71,8 @@ UniqueFd open_tty(const std::string& path, const std::string& target, const Seri
 
 SerialTransport::SerialTransport(const SerialTarget& target, SerialOptions options)
     : target_(target),
-      stream_(open_tty(target.device, format_target(target), options), FdStream::Kind::tty,
-              format_target(target), options.write_timeout) {}
+      stream_(open_tty(target.device, format_target(target), options), FdStream::Kind::tty, format_target(target),
+              options.write_timeout) {}
 
 std::string SerialTransport::describe() const { return format_target(target_); }
 

@@ -28,9 +28,7 @@ std::string quoted(std::string_view part) {
   return out;
 }
 
-bool is_hex_digit(char c) {
-  return (c >= '0' && c <= '9') || (c >= 'a' && c <= 'f') || (c >= 'A' && c <= 'F');
-}
+bool is_hex_digit(char c) { return (c >= '0' && c <= '9') || (c >= 'a' && c <= 'f') || (c >= 'A' && c <= 'F'); }
 
 std::uint16_t parse_hex16(std::string_view text, std::string_view part, std::string_view name) {
   bool ok = part.size() == 4;
@@ -44,8 +42,8 @@ std::uint16_t parse_hex16(std::string_view text, std::string_view part, std::str
 std::uint16_t parse_port(std::string_view text, std::string_view part) {
   unsigned value = 0;
   const auto [end, error] = std::from_chars(part.data(), part.data() + part.size(), value, 10);
-  const bool ok = !part.empty() && error == std::errc() && end == part.data() + part.size() &&
-                  value >= 1 && value <= 65535 && part.front() != '+';
+  const bool ok = !part.empty() && error == std::errc() && end == part.data() + part.size() && value >= 1 && value <= 65535 &&
+                  part.front() != '+';
   if (!ok) refuse(text, "tcp port " + quoted(part) + " is not a number from 1 to 65535");
   return static_cast<std::uint16_t>(value);
 }
@@ -53,8 +51,7 @@ std::uint16_t parse_port(std::string_view text, std::string_view part) {
 SerialTarget parse_serial(std::string_view text, std::string_view rest) {
   if (rest.empty()) refuse(text, "serial needs a device, e.g. serial:/dev/ttyACM0");
   if (rest.front() != '/')
-    refuse(text, "serial device " + quoted(rest) + " is not an absolute path (e.g. /dev/" +
-                     std::string(rest) + ")");
+    refuse(text, "serial device " + quoted(rest) + " is not an absolute path (e.g. /dev/" + std::string(rest) + ")");
   if (rest.find('\0') != std::string_view::npos) refuse(text, "serial device contains a NUL byte");
   return SerialTarget{std::string(rest)};
 }
@@ -73,8 +70,7 @@ TcpTarget parse_tcp(std::string_view text, std::string_view rest) {
   } else {
     // The port is after the last colon, so an unbracketed ::1 still works: tcp:::1:5000.
     const auto colon = rest.rfind(':');
-    if (colon == std::string_view::npos)
-      refuse(text, "tcp needs HOST:PORT, got " + quoted(rest) + " with no port");
+    if (colon == std::string_view::npos) refuse(text, "tcp needs HOST:PORT, got " + quoted(rest) + " with no port");
     host = rest.substr(0, colon);
     port = rest.substr(colon + 1);
   }
@@ -90,19 +86,17 @@ TcpTarget parse_tcp(std::string_view text, std::string_view rest) {
 // usb[:VID:PID[:SERIAL]] and hid[...] share one shape. The serial is everything after the PID's
 // colon, so a serial may itself contain colons.
 template <typename Target>
-Target parse_usb_like(std::string_view text, std::string_view scheme, std::string_view rest,
-                      bool has_colon) {
+Target parse_usb_like(std::string_view text, std::string_view scheme, std::string_view rest, bool has_colon) {
   Target target;
   if (!has_colon) return target;
   if (rest.empty())
-    refuse(text, "expected VID:PID after '" + std::string(scheme) + ":' (or plain " +
-                     std::string(scheme) + " for " + format_usb_id(radbake_usb_id) + ")");
+    refuse(text, "expected VID:PID after '" + std::string(scheme) + ":' (or plain " + std::string(scheme) + " for " +
+                     format_usb_id(radbake_usb_id) + ")");
   const auto vid_end = rest.find(':');
   const std::string_view vid = rest.substr(0, vid_end);
   target.id.vid = parse_hex16(text, vid, "VID");
   if (vid_end == std::string_view::npos)
-    refuse(text, "VID " + quoted(vid) + " given without a PID; expected " + std::string(scheme) +
-                     ":VID:PID");
+    refuse(text, "VID " + quoted(vid) + " given without a PID; expected " + std::string(scheme) + ":VID:PID");
   rest.remove_prefix(vid_end + 1);
   const auto pid_end = rest.find(':');
   target.id.pid = parse_hex16(text, rest.substr(0, pid_end), "PID");

@@ -24,8 +24,7 @@ struct AddrinfoDeleter {
 
 // One non-blocking connect, bounded by the deadline. Returns 0 or the errno it failed with.
 int try_connect(const addrinfo& address, const Deadline& deadline, UniqueFd& out) {
-  UniqueFd fd(::socket(address.ai_family, address.ai_socktype | SOCK_CLOEXEC | SOCK_NONBLOCK,
-                       address.ai_protocol));
+  UniqueFd fd(::socket(address.ai_family, address.ai_socktype | SOCK_CLOEXEC | SOCK_NONBLOCK, address.ai_protocol));
   if (!fd) return errno;
   if (::connect(fd.get(), address.ai_addr, address.ai_addrlen) != 0) {
     if (errno != EINPROGRESS) return errno;
@@ -49,8 +48,7 @@ int try_connect(const addrinfo& address, const Deadline& deadline, UniqueFd& out
 
 UniqueFd connect_loopback(const TcpTarget& target, const std::string& name, const TcpOptions& options) {
   if (!is_loopback_host(target.host))
-    throw std::invalid_argument(name + ": host '" + target.host +
-                                "' is not loopback (only 127.0.0.0/8, localhost and ::1)");
+    throw std::invalid_argument(name + ": host '" + target.host + "' is not loopback (only 127.0.0.0/8, localhost and ::1)");
   // No AI_ADDRCONFIG: it hides 127.0.0.1 and ::1 on a machine whose only interface is loopback.
   addrinfo hints{};
   hints.ai_family = AF_UNSPEC;
@@ -80,15 +78,13 @@ UniqueFd connect_loopback(const TcpTarget& target, const std::string& name, cons
     last_error = error;
   }
   if (refused)
-    throw TransportError(TransportError::Kind::not_found,
-                         name + ": nothing is listening there (connection refused); is the "
-                                "emulator running in TCP mode on that port?");
-  if (last_error == 0)
-    throw std::invalid_argument(name + ": '" + target.host + "' resolved to no loopback address");
+    throw TransportError(TransportError::Kind::not_found, name +
+                                                              ": nothing is listening there (connection refused); is the "
+                                                              "emulator running in TCP mode on that port?");
+  if (last_error == 0) throw std::invalid_argument(name + ": '" + target.host + "' resolved to no loopback address");
   if (last_error == ETIMEDOUT)
     throw TransportError(TransportError::Kind::io,
-                         name + ": connect timed out after " +
-                             std::to_string(options.connect_timeout.count()) + " ms");
+                         name + ": connect timed out after " + std::to_string(options.connect_timeout.count()) + " ms");
   throw errno_error(last_error, LinkPhase::opening, name, "connect");
 }
 
@@ -96,8 +92,8 @@ UniqueFd connect_loopback(const TcpTarget& target, const std::string& name, cons
 
 TcpTransport::TcpTransport(const TcpTarget& target, TcpOptions options)
     : target_(target),
-      stream_(connect_loopback(target, format_target(target), options), FdStream::Kind::socket,
-              format_target(target), options.write_timeout) {}
+      stream_(connect_loopback(target, format_target(target), options), FdStream::Kind::socket, format_target(target),
+              options.write_timeout) {}
 
 std::string TcpTransport::describe() const { return format_target(target_); }
 

@@ -12,8 +12,8 @@ namespace radbake {
 struct UsbBulkInterface {
   std::uint8_t interface_number = 0;
   std::uint8_t alt_setting = 0;
-  std::uint8_t endpoint_out = 0;  // address, direction bit clear
-  std::uint8_t endpoint_in = 0;   // address, direction bit (0x80) set
+  std::uint8_t endpoint_out = 0;     // address, direction bit clear
+  std::uint8_t endpoint_in = 0;      // address, direction bit (0x80) set
   std::uint16_t max_packet_out = 0;  // wMaxPacketSize: 64 at full speed, 512 at high speed
   std::uint16_t max_packet_in = 0;
 };

@@ -48,8 +48,8 @@ std::string join(const std::vector<std::string>& items) {
 
 // Opens the one device that matches VID:PID (and the serial, when given). Several matches without
 // a serial are refused: the protocol would otherwise talk to whichever board enumerated first.
-libusb_device_handle* open_matching(libusb_context* context, const UsbTarget& target,
-                                    const std::string& name, std::string& serial_out) {
+libusb_device_handle* open_matching(libusb_context* context, const UsbTarget& target, const std::string& name,
+                                    std::string& serial_out) {
   libusb_device** raw = nullptr;
   const ssize_t count = libusb_get_device_list(context, &raw);
   if (count < 0) throw usb_error(static_cast<int>(count), name, "list devices");
@@ -86,9 +86,8 @@ libusb_device_handle* open_matching(libusb_context* context, const UsbTarget& ta
       serials.push_back(serial);
       libusb_close(handle);
     }
-    throw std::invalid_argument(name + ": " + std::to_string(serials.size()) + " devices " + id +
-                                " are attached (serials " + join(serials) +
-                                "); add the serial, e.g. usb:" + id + ":" + serials.front());
+    throw std::invalid_argument(name + ": " + std::to_string(serials.size()) + " devices " + id + " are attached (serials " +
+                                join(serials) + "); add the serial, e.g. usb:" + id + ":" + serials.front());
   }
   if (opened.size() == 1) {
     serial_out = opened.front().second;
@@ -97,9 +96,8 @@ libusb_device_handle* open_matching(libusb_context* context, const UsbTarget& ta
   if (denied > 0) throw usb_error(LIBUSB_ERROR_ACCESS, name, "open " + id);
   if (last_error != LIBUSB_SUCCESS) throw usb_error(last_error, name, "open " + id);
   if (target.serial && !other_serials.empty())
-    throw TransportError(TransportError::Kind::not_found,
-                         name + ": no " + id + " device has serial '" + *target.serial +
-                             "' (attached: " + join(other_serials) + ")");
+    throw TransportError(TransportError::Kind::not_found, name + ": no " + id + " device has serial '" + *target.serial +
+                                                              "' (attached: " + join(other_serials) + ")");
   throw TransportError(TransportError::Kind::not_found, name + ": no USB device " + id + " is attached");
 }
 
@@ -110,16 +108,15 @@ UsbBulkInterface find_link(libusb_device_handle* handle, const std::string& name
   const std::unique_ptr<libusb_config_descriptor, ConfigDeleter> config(raw);
   const auto link = find_vendor_bulk_interface(*config);
   if (!link)
-    throw TransportError(TransportError::Kind::not_found,
-                         name + ": the device has no vendor-class (0xFF) interface with one bulk "
-                                "IN and one bulk OUT endpoint (a HID-only firmware? try hid:)");
+    throw TransportError(TransportError::Kind::not_found, name +
+                                                              ": the device has no vendor-class (0xFF) interface with one bulk "
+                                                              "IN and one bulk OUT endpoint (a HID-only firmware? try hid:)");
   return *link;
 }
 
 }  // namespace
 
-UsbTransport::UsbTransport(const UsbTarget& target, UsbOptions options)
-    : device_(std::make_unique<Device>()), options_(options) {
+UsbTransport::UsbTransport(const UsbTarget& target, UsbOptions options) : device_(std::make_unique<Device>()), options_(options) {
   const std::string name = format_target(target);
   std::string serial;
   device_->handle = open_matching(device_->context.get(), target, name, serial);
@@ -131,12 +128,10 @@ UsbTransport::UsbTransport(const UsbTarget& target, UsbOptions options)
   // without kernel drivers answer NOT_SUPPORTED, which is fine.
   libusb_set_auto_detach_kernel_driver(device_->handle, 1);
   const int claim = libusb_claim_interface(device_->handle, link_.interface_number);
-  if (claim != LIBUSB_SUCCESS)
-    throw usb_error(claim, description_, "claim interface " + std::to_string(link_.interface_number));
+  if (claim != LIBUSB_SUCCESS) throw usb_error(claim, description_, "claim interface " + std::to_string(link_.interface_number));
   device_->claimed_interface = link_.interface_number;
   if (link_.alt_setting != 0) {
-    const int rc = libusb_set_interface_alt_setting(device_->handle, link_.interface_number,
-                                                    link_.alt_setting);
+    const int rc = libusb_set_interface_alt_setting(device_->handle, link_.interface_number, link_.alt_setting);
     if (rc != LIBUSB_SUCCESS) throw usb_error(rc, description_, "select alternate setting");
   }
   // 64 packets per IN transfer: a whole number of packets, so the device can never send more
@@ -150,8 +145,7 @@ std::string UsbTransport::describe() const { return description_; }
 
 // One bulk transfer; a stalled endpoint (LIBUSB_ERROR_PIPE) has its halt cleared and the
 // transfer is tried once more, as libusb's documentation advises.
-int UsbTransport::transfer(std::uint8_t endpoint, std::uint8_t* data, int length,
-                           unsigned timeout_ms, int& transferred) {
+int UsbTransport::transfer(std::uint8_t endpoint, std::uint8_t* data, int length, unsigned timeout_ms, int& transferred) {
   transferred = 0;
   int rc = libusb_bulk_transfer(device_->handle, endpoint, data, length, &transferred, timeout_ms);
   if (rc == LIBUSB_ERROR_PIPE && transferred == 0) {
@@ -165,22 +159,20 @@ int UsbTransport::transfer(std::uint8_t endpoint, std::uint8_t* data, int length
 // Sends up to `length` bytes (0 for a zero-length packet); returns how many went. A timeout
 // after some bytes went is progress, not failure: libusb splits long transfers, and
 // `transferred` says how far it got.
-std::size_t UsbTransport::send_some(const std::uint8_t* data, std::size_t length,
-                                    std::size_t sent_before, std::size_t total,
+std::size_t UsbTransport::send_some(const std::uint8_t* data, std::size_t length, std::size_t sent_before, std::size_t total,
                                     const Deadline& deadline) {
   int transferred = 0;
   // libusb takes a non-const buffer for both directions; it only reads an OUT buffer.
-  const int rc = transfer(link_.endpoint_out, const_cast<std::uint8_t*>(data),
-                          static_cast<int>(length), deadline.remaining_ms_at_least_one(), transferred);
+  const int rc = transfer(link_.endpoint_out, const_cast<std::uint8_t*>(data), static_cast<int>(length),
+                          deadline.remaining_ms_at_least_one(), transferred);
   // Bytes that went are progress whatever the code says; an error that persists shows again on
   // the next transfer, which then has nothing to lose.
   if (rc == LIBUSB_SUCCESS || transferred > 0) return static_cast<std::size_t>(transferred);
   if (rc == LIBUSB_ERROR_TIMEOUT)
-    throw TransportError(TransportError::Kind::io,
-                         description_ + ": bulk OUT timed out after " +
-                             std::to_string(options_.write_timeout.count()) + " ms with " +
-                             std::to_string(sent_before) + " of " + std::to_string(total) +
-                             " bytes sent (the board is not reading)");
+    throw TransportError(TransportError::Kind::io, description_ + ": bulk OUT timed out after " +
+                                                       std::to_string(options_.write_timeout.count()) + " ms with " +
+                                                       std::to_string(sent_before) + " of " + std::to_string(total) +
+                                                       " bytes sent (the board is not reading)");
   throw usb_error(rc, description_, "bulk OUT");
 }
 
@@ -215,8 +207,7 @@ std::size_t UsbTransport::read(std::span<std::uint8_t> out, std::chrono::millise
     // Bytes that arrived are data, whatever the code: a timeout with bytes means libusb finished
     // some packets of the transfer before time ran out (libusb documents checking `transferred`
     // on timeout), and an error that persists shows again on the next call.
-    if (transferred > 0)
-      return pending_.deliver({receive_buffer_.data(), static_cast<std::size_t>(transferred)}, out);
+    if (transferred > 0) return pending_.deliver({receive_buffer_.data(), static_cast<std::size_t>(transferred)}, out);
     if (rc != LIBUSB_SUCCESS && rc != LIBUSB_ERROR_TIMEOUT) throw usb_error(rc, description_, "bulk IN");
     if (rc == LIBUSB_ERROR_TIMEOUT || deadline.expired()) return 0;
     // A zero-length packet ends a transfer but carries no bytes: wait out the rest of the time.

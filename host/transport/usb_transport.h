@@ -48,10 +48,9 @@ class UsbTransport final : public Transport {
 
  private:
   struct Device;
-  int transfer(std::uint8_t endpoint, std::uint8_t* data, int length, unsigned timeout_ms,
-               int& transferred);
-  std::size_t send_some(const std::uint8_t* data, std::size_t length, std::size_t sent_before,
-                        std::size_t total, const Deadline& deadline);
+  int transfer(std::uint8_t endpoint, std::uint8_t* data, int length, unsigned timeout_ms, int& transferred);
+  std::size_t send_some(const std::uint8_t* data, std::size_t length, std::size_t sent_before, std::size_t total,
+                        const Deadline& deadline);
 
   std::unique_ptr<Device> device_;
   UsbBulkInterface link_;

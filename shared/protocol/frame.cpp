@@ -28,8 +28,8 @@ FrameHeader read_header(const uint8_t* in) {
 
 }  // namespace
 
-size_t encode_frame(const FrameHeader& header, const uint8_t* payload, uint8_t* scratch, size_t scratch_bytes,
-                    uint8_t* out, size_t out_bytes) {
+size_t encode_frame(const FrameHeader& header, const uint8_t* payload, uint8_t* scratch, size_t scratch_bytes, uint8_t* out,
+                    size_t out_bytes) {
   const size_t raw = header.length + kFrameOverhead;
   if (scratch_bytes < raw || out_bytes < frame_wire_bytes(header.length)) return 0;
   write_header(header, scratch);

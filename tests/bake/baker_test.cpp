@@ -26,8 +26,8 @@ namespace radbake::bake {
 namespace {
 
 using scene::testing::fresh_temp_dir;
-using testing::radiosity_of;
 using scene::testing::project_scene;
+using testing::radiosity_of;
 
 std::string read_text(const std::filesystem::path& p) {
   std::ifstream in(p, std::ios::binary);
@@ -72,8 +72,7 @@ TEST(Bake, WritesTheTablesAndMatchesTheInProcessFirmwareBitForBit) {
   const auto dir = fresh_temp_dir();
   const BakeOptions o = small_bake(dir / "out", dir / "cache");
   const BakeResult r = Baker().bake(o);
-  EXPECT_EQ(r.report.stages.ran(),
-            (std::vector<std::string>{"load", "mesh", "form_factors", "quantise", "solve", "display"}));
+  EXPECT_EQ(r.report.stages.ran(), (std::vector<std::string>{"load", "mesh", "form_factors", "quantise", "solve", "display"}));
 
   // The same inputs solved by the firmware core in this process: the emulator runs the same code.
   const scene::LoadResult loaded = scene::load_scene(o.scene);
@@ -161,8 +160,7 @@ TEST(Bake, AGeometryChangeRunsEverything) {
   Baker().bake(o);
   o.patch_size = 180;
   const BakeResult r = Baker().bake(o);
-  EXPECT_EQ(r.report.stages.ran(),
-            (std::vector<std::string>{"load", "mesh", "form_factors", "quantise", "solve", "display"}));
+  EXPECT_EQ(r.report.stages.ran(), (std::vector<std::string>{"load", "mesh", "form_factors", "quantise", "solve", "display"}));
   EXPECT_EQ(r.report.form_factors.cache, CacheOutcome::miss);
 }
 
@@ -196,8 +194,8 @@ TEST(Bake, AFailedBakeLeavesTheEarlierResultAsItWas) {
   BakeOptions o = small_bake(dir / "out", dir / "cache");
   Baker().bake(o);
   const std::string report = read_text(o.out / "report.json"), table = read_text(o.out / "patches.csv");
-  o.patch_size = 180;                  // new geometry: everything would run...
-  o.target = "tcp:127.0.0.1:1";        // ...but the target is not there
+  o.patch_size = 180;            // new geometry: everything would run...
+  o.target = "tcp:127.0.0.1:1";  // ...but the target is not there
   EXPECT_THROW(Baker().bake(o), std::exception);
   EXPECT_EQ(read_text(o.out / "report.json"), report);
   EXPECT_EQ(read_text(o.out / "patches.csv"), table);
@@ -295,7 +293,7 @@ TEST(Bake, OnTheQemuCortexM0ImageStreamsAndMatchesTheEmulatorBitForBit) {
                                   " (cmake --preset qemu-microbit && cmake --build build/qemu-microbit)");
   const auto dir = fresh_temp_dir();
   BakeOptions o = small_bake(dir / "qemu", dir / "cache");
-  o.patch_size = 180;   // 92 patches: too many for 12 KiB resident; every shot streams a column over the UART
+  o.patch_size = 180;  // 92 patches: too many for 12 KiB resident; every shot streams a column over the UART
   o.tolerance = 1e-2;  // a few hundred shots, each a round trip at UART speed
   o.target = "qemu:microbit";
   const BakeResult on_qemu = Baker().bake(o);

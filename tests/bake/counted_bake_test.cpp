@@ -26,14 +26,15 @@ namespace radbake::bake {
 namespace {
 
 using scene::testing::fresh_temp_dir;
-using testing::radiosity_of;
 using scene::testing::project_scene;
+using testing::radiosity_of;
 
 // Why this machine cannot run the board's image, or empty.
 std::string missing(const char* board) {
   const QemuBoard* b = find_qemu_board(board);
   if (::access(qemu_image_path(*b).c_str(), R_OK) != 0)
-    return "no image at " + qemu_image_path(*b) + " (cmake --preset " + b->folder + " && cmake --build --preset " + b->folder + ")";
+    return "no image at " + qemu_image_path(*b) + " (cmake --preset " + b->folder + " && cmake --build --preset " + b->folder +
+           ")";
   if (std::system("qemu-system-arm --version >/dev/null 2>&1") != 0) return "qemu-system-arm is not installed";
   return "";
 }
@@ -55,11 +56,11 @@ const std::map<std::string, ShotCost> kShotCost{{"m3", {70.33, 258}}, {"microbit
 // factor is zero; patches as large as the faces keep one patch to a face.
 std::filesystem::path write_sphere_room(const std::filesystem::path& dir) {
   const double t = (1 + std::sqrt(5.0)) / 2;
-  std::vector<glm::dvec3> v{{-1, t, 0}, {1, t, 0}, {-1, -t, 0}, {1, -t, 0}, {0, -1, t}, {0, 1, t},
-                            {0, -1, -t}, {0, 1, -t}, {t, 0, -1}, {t, 0, 1}, {-t, 0, -1}, {-t, 0, 1}};
-  const int faces[20][3] = {{0, 11, 5}, {0, 5, 1},  {0, 1, 7},   {0, 7, 10}, {0, 10, 11}, {1, 5, 9}, {5, 11, 4},
+  std::vector<glm::dvec3> v{{-1, t, 0},  {1, t, 0},  {-1, -t, 0}, {1, -t, 0}, {0, -1, t},  {0, 1, t},
+                            {0, -1, -t}, {0, 1, -t}, {t, 0, -1},  {t, 0, 1},  {-t, 0, -1}, {-t, 0, 1}};
+  const int faces[20][3] = {{0, 11, 5},  {0, 5, 1},  {0, 1, 7},  {0, 7, 10}, {0, 10, 11}, {1, 5, 9}, {5, 11, 4},
                             {11, 10, 2}, {10, 7, 6}, {7, 1, 8},  {3, 9, 4},  {3, 4, 2},   {3, 2, 6}, {3, 6, 8},
-                            {3, 8, 9},  {4, 9, 5},  {2, 4, 11}, {6, 2, 10}, {8, 6, 7},   {9, 8, 1}};
+                            {3, 8, 9},   {4, 9, 5},  {2, 4, 11}, {6, 2, 10}, {8, 6, 7},   {9, 8, 1}};
   std::map<std::pair<int, int>, int> midpoints;
   const auto mid = [&](int a, int b) {
     const auto key = std::minmax(a, b);
@@ -203,7 +204,8 @@ TEST(CountedBake, TheCornellBoxCountedSolvesAsUncountedWithinTheInnerLoopsBounds
   EXPECT_GE(median, cost.fixed + 68 * receivers);
   EXPECT_LE(median, cost.fixed + cost.per_receiver_channel * 3 * receivers);
   EXPECT_GT(n["total"].get<double>(), n["shots_counted"].get<double>() * (cost.fixed + 68 * receivers));
-  EXPECT_LT(n["total"].get<double>(), n["shots_counted"].get<double>() * (cost.fixed + cost.per_receiver_channel * 3 * receivers));
+  EXPECT_LT(n["total"].get<double>(),
+            n["shots_counted"].get<double>() * (cost.fixed + cost.per_receiver_channel * 3 * receivers));
 
   // A kept Baker started another QEMU for the counted bake; an uncounted bake after it solves
   // again, and says nothing of instructions.

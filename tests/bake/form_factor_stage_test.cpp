@@ -64,7 +64,8 @@ TEST(FormFactorStage, ReportsUnderReportJsonsKeys) {
   o.use_cache = false;
   const FormFactorStageResult r = run_form_factor_stage(box.mesh, box.ff_scene, o);
   const nlohmann::json ff = form_factor_report(r, o.method);
-  for (const char* key : {"method", "parameters", "key", "cache", "rays", "pairs", "row_sum", "max_reciprocity_error", "zero_fraction"})
+  for (const char* key :
+       {"method", "parameters", "key", "cache", "rays", "pairs", "row_sum", "max_reciprocity_error", "zero_fraction"})
     EXPECT_TRUE(ff.contains(key)) << key;
   EXPECT_EQ(ff.size(), 9u);
   EXPECT_EQ(ff["cache"], "off");

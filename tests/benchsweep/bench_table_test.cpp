@@ -46,7 +46,9 @@ TEST(BenchCsv, HasTheHeaderAndOneRowOfEqualWidthPerPoint) {
   const std::vector<std::string> lines = lines_of(out.str());
   ASSERT_EQ(lines.size(), 3u);
   EXPECT_EQ(lines[0], kBenchCsvHeader);
-  EXPECT_EQ(lines[1], "normal,preset,normal,normal,153,0.01,0.02,1.5,0.03,0.25,0.19,2,1.81,900,converged,123456,2048,point,0.01,0.02,0.03,0.5,0.04,0.2,123456789,1234.5,1");
+  EXPECT_EQ(lines[1],
+            "normal,preset,normal,normal,153,0.01,0.02,1.5,0.03,0.25,0.19,2,1.81,900,converged,123456,2048,point,0.01,0.02,0.03,"
+            "0.5,0.04,0.2,123456789,1234.5,1");
   // A point without a view or instruction counts leaves those cells empty, not zero.
   EXPECT_NE(lines[2].find(",0,0,0,0,,,,,0"), std::string::npos) << lines[2];
   // Free text with a separator or a quote is quoted, so the row still splits into the header's cells.
@@ -59,14 +61,15 @@ TEST(BenchMarkdown, IsATableWithAHeaderASeparatorAndARowPerPoint) {
   const std::vector<std::string> lines = lines_of(out.str());
   ASSERT_GE(lines.size(), 4u);
   const auto bars = [](const std::string& l) { return std::count(l.begin(), l.end(), '|'); };
-  for (int k = 0; k < 4; ++k) EXPECT_EQ(bars(lines[static_cast<std::size_t>(k)]), bars(lines[0])) << lines[static_cast<std::size_t>(k)];
+  for (int k = 0; k < 4; ++k)
+    EXPECT_EQ(bars(lines[static_cast<std::size_t>(k)]), bars(lines[0])) << lines[static_cast<std::size_t>(k)];
   EXPECT_EQ(lines[1].rfind("| --- |", 0), 0u);
-  EXPECT_NE(lines[2].find("| **normal** | preset |"), std::string::npos) << lines[2];  // presets in bold
-  EXPECT_NE(lines[2].find("| 1.810 | 2.000 |"), std::string::npos) << lines[2];      // solution and total seconds
-  EXPECT_NE(lines[2].find("●"), std::string::npos);                                   // on the front
+  EXPECT_NE(lines[2].find("| **normal** | preset |"), std::string::npos) << lines[2];     // presets in bold
+  EXPECT_NE(lines[2].find("| 1.810 | 2.000 |"), std::string::npos) << lines[2];           // solution and total seconds
+  EXPECT_NE(lines[2].find("●"), std::string::npos);                                       // on the front
   EXPECT_NE(lines[2].find("| 0.04 | 0.2 | 123456789 |"), std::string::npos) << lines[2];  // view and instructions
-  EXPECT_NE(lines[3].find("| 0 | 0 |  |  |  |"), std::string::npos) << lines[3];         // none: empty cells
-  EXPECT_NE(lines[3].find("0.0†"), std::string::npos) << lines[3];                    // the bench process's peak, marked
+  EXPECT_NE(lines[3].find("| 0 | 0 |  |  |  |"), std::string::npos) << lines[3];          // none: empty cells
+  EXPECT_NE(lines[3].find("0.0†"), std::string::npos) << lines[3];                        // the bench process's peak, marked
 }
 
 }  // namespace

@@ -67,7 +67,8 @@ TEST(ReferenceView, AFieldTheMeshCanHoldExactlyLooksTheSameFromEveryMesh) {
   // And a field twice as bright on the coarse mesh is 100 % off.
   std::vector<glm::dvec3> doubled = flat_field(s, coarse, 50);
   for (glm::dvec3& b : doubled) b *= 2.0;
-  const ViewDifference twice = view_difference(render_field_view(s, coarse, doubled, camera, 128, 128).image, ref.image, ref.compared);
+  const ViewDifference twice = view_difference(render_field_view(s, coarse, doubled, camera, 128, 128).image, ref.image,
+                                               ref.compared);
   EXPECT_NEAR(twice.rms, 1.0, 1e-5);
   EXPECT_NEAR(twice.p99, 1.0, 1e-5);
 }

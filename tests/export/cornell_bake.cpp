@@ -16,7 +16,8 @@ CornellBake::CornellBake(const std::filesystem::path& path) {
   }
   vertex_radiosity = display::vertex_radiosity(mesh, patches);
   const scene::Bounds b = scene.bounds();
-  for (const glm::dvec3& p : mesh.positions) lightmap_uv.push_back({(p.x - b.min.x) / (b.max.x - b.min.x), (p.z - b.min.z) / (b.max.z - b.min.z)});
+  for (const glm::dvec3& p : mesh.positions)
+    lightmap_uv.push_back({(p.x - b.min.x) / (b.max.x - b.min.x), (p.z - b.min.z) / (b.max.z - b.min.z)});
   image::LinearImage atlas(8, 4);
   for (int y = 0; y < 4; ++y)
     for (int x = 0; x < 8; ++x) atlas.set(x, y, {x / 8.0f, y / 4.0f, 0.5f});

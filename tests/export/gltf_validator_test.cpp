@@ -26,7 +26,8 @@ struct Validation {
 };
 
 Validation validate(const std::filesystem::path& file) {
-  const std::string command = std::string("'") + RADBAKE_NODE + "' '" + RADBAKE_GLTF_VALIDATOR + "/validate.mjs' '" + file.string() + "' 2>&1";
+  const std::string command = std::string("'") + RADBAKE_NODE + "' '" + RADBAKE_GLTF_VALIDATOR + "/validate.mjs' '" +
+                              file.string() + "' 2>&1";
   Validation v;
   FILE* pipe = ::popen(command.c_str(), "r");
   if (!pipe) return v;
@@ -79,7 +80,8 @@ TEST_F(GltfValidator, ReportsErrorsInATruncatedGlb) {
   std::vector<std::uint8_t> bytes = encode_scene_glb(c.scene, c.mesh, c.bake());
   bytes.resize(bytes.size() - 100);
   const std::filesystem::path file = scene::testing::fresh_temp_dir() / "cut.glb";
-  std::ofstream(file, std::ios::binary).write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
+  std::ofstream(file, std::ios::binary)
+      .write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
   const Validation v = validate(file);
   EXPECT_EQ(v.status, 1) << v.output;
   EXPECT_EQ(v.output.find(": errors 0,"), std::string::npos) << v.output;

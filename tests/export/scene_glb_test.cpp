@@ -37,7 +37,8 @@ std::vector<T> elements(const tinygltf::Model& m, int accessor, int components) 
   const tinygltf::Accessor& a = m.accessors[static_cast<std::size_t>(accessor)];
   const tinygltf::BufferView& v = m.bufferViews[static_cast<std::size_t>(a.bufferView)];
   std::vector<T> out(a.count * static_cast<std::size_t>(components));
-  std::memcpy(out.data(), m.buffers[static_cast<std::size_t>(v.buffer)].data.data() + v.byteOffset + a.byteOffset, out.size() * sizeof(T));
+  std::memcpy(out.data(), m.buffers[static_cast<std::size_t>(v.buffer)].data.data() + v.byteOffset + a.byteOffset,
+              out.size() * sizeof(T));
   return out;
 }
 
@@ -91,9 +92,10 @@ TEST(SceneGlb, ReadsBackWithTheMeshesCountsAndValues) {
   EXPECT_EQ(m.images[0].mimeType, "image/png");
   const tinygltf::BufferView& image_view = m.bufferViews[static_cast<std::size_t>(m.images[0].bufferView)];
   const auto& buffer = m.buffers[0].data;
-  EXPECT_EQ(std::vector<std::uint8_t>(buffer.begin() + static_cast<std::ptrdiff_t>(image_view.byteOffset),
-                                      buffer.begin() + static_cast<std::ptrdiff_t>(image_view.byteOffset + image_view.byteLength)),
-            c.lightmap_png);
+  EXPECT_EQ(
+      std::vector<std::uint8_t>(buffer.begin() + static_cast<std::ptrdiff_t>(image_view.byteOffset),
+                                buffer.begin() + static_cast<std::ptrdiff_t>(image_view.byteOffset + image_view.byteLength)),
+      c.lightmap_png);
   EXPECT_EQ(m.images[0].width, 8);  // tinygltf decoded it, too
   EXPECT_EQ(m.images[0].height, 4);
   const tinygltf::Material& material = m.materials[static_cast<std::size_t>(p.material)];
@@ -167,7 +169,8 @@ TEST(SceneGlb, WritesAtomicallyAndNamesAnUnwritablePath) {
   std::ifstream in(path, std::ios::binary);
   const std::vector<std::uint8_t> written((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   EXPECT_EQ(written, encode_scene_glb(c.scene, c.mesh, c.bake()));
-  for (const auto& entry : std::filesystem::directory_iterator(dir)) EXPECT_EQ(entry.path().filename(), "scene.glb");  // no temporary left
+  for (const auto& entry : std::filesystem::directory_iterator(dir))
+    EXPECT_EQ(entry.path().filename(), "scene.glb");  // no temporary left
 
   const std::filesystem::path nowhere = dir / "missing" / "scene.glb";
   try {

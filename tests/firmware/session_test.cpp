@@ -37,8 +37,10 @@ struct Harness {
     auto* h = static_cast<Harness*>(self);
     h->sent.insert(h->sent.end(), bytes, bytes + n);
   }
-  std::vector<uint8_t> frame(MessageType type, const std::vector<uint8_t>& payload, uint16_t seq, uint32_t session_id = kSession) {
-    std::vector<uint8_t> scratch_bytes(payload.size() + protocol::kFrameOverhead), wire(protocol::frame_wire_bytes(payload.size()));
+  std::vector<uint8_t> frame(MessageType type, const std::vector<uint8_t>& payload, uint16_t seq,
+                             uint32_t session_id = kSession) {
+    std::vector<uint8_t> scratch_bytes(payload.size() + protocol::kFrameOverhead),
+        wire(protocol::frame_wire_bytes(payload.size()));
     const protocol::FrameHeader h{static_cast<uint8_t>(type), 0, seq, session_id, static_cast<uint16_t>(payload.size())};
     wire.resize(protocol::encode_frame(h, payload.data(), scratch_bytes.data(), scratch_bytes.size(), wire.data(), wire.size()));
     return wire;
@@ -52,7 +54,8 @@ struct Harness {
     std::vector<std::pair<protocol::FrameHeader, std::vector<uint8_t>>> answers;
     for (uint8_t b : sent)
       if (d.feed(b) == protocol::DecodeStatus::frame)
-        answers.emplace_back(d.frame().header, std::vector<uint8_t>(d.frame().payload, d.frame().payload + d.frame().header.length));
+        answers.emplace_back(d.frame().header,
+                             std::vector<uint8_t>(d.frame().payload, d.frame().payload + d.frame().header.length));
     return answers;
   }
   std::pair<protocol::FrameHeader, std::vector<uint8_t>> ask(MessageType type, const std::vector<uint8_t>& payload) {
@@ -106,8 +109,8 @@ std::vector<uint8_t> zero_run_column(uint16_t index, uint8_t shift, uint16_t off
 std::vector<uint8_t> encoded_column(uint16_t index, uint8_t shift, uint16_t offset, const std::vector<uint16_t>& m,
                                     uint16_t* covered) {
   std::vector<uint8_t> body(kPayload - protocol::kColumnRunHeaderBytes);
-  body.resize(protocol::encode_zero_runs(m.data() + offset, static_cast<uint16_t>(m.size() - offset), body.data(),
-                                         body.size(), covered));
+  body.resize(
+      protocol::encode_zero_runs(m.data() + offset, static_cast<uint16_t>(m.size() - offset), body.data(), body.size(), covered));
   return zero_run_column(index, shift, offset, *covered, body);
 }
 
@@ -219,7 +222,8 @@ TEST(Session, IndicesOrderAndStateAreCheckedBeforeUse) {
             ErrorCode::bad_value);
   EXPECT_EQ(h.error_of(h.ask(MessageType::begin_scene, bytes_of(protocol::BeginScene{4, 4, protocol::SolveMode::resident}))).code,
             ErrorCode::bad_value);
-  const auto full = h.error_of(h.ask(MessageType::begin_scene, bytes_of(protocol::BeginScene{200, 3, protocol::SolveMode::resident})));
+  const auto full = h.error_of(
+      h.ask(MessageType::begin_scene, bytes_of(protocol::BeginScene{200, 3, protocol::SolveMode::resident})));
   EXPECT_EQ(full.code, ErrorCode::capacity);
   EXPECT_EQ(full.value, 8192u);
   h.ask(MessageType::begin_scene, bytes_of(protocol::BeginScene{3, 1, protocol::SolveMode::resident}));
@@ -229,7 +233,8 @@ TEST(Session, IndicesOrderAndStateAreCheckedBeforeUse) {
   short_payload.pop_back();
   EXPECT_EQ(h.error_of(h.ask(MessageType::patches, short_payload)).code, ErrorCode::bad_length);
   EXPECT_EQ(h.ask(MessageType::patches, patches(0, 3)).first.type, static_cast<uint8_t>(MessageType::ok));
-  EXPECT_EQ(h.error_of(h.ask(MessageType::solve, bytes_of(protocol::SolveRequest{0, 10, 0}))).code, ErrorCode::bad_state);  // no columns
+  EXPECT_EQ(h.error_of(h.ask(MessageType::solve, bytes_of(protocol::SolveRequest{0, 10, 0}))).code,
+            ErrorCode::bad_state);  // no columns
   EXPECT_EQ(h.error_of(h.ask(MessageType::column, column(5, 16, 0, {0, 1, 2}))).code, ErrorCode::out_of_range);
   EXPECT_EQ(h.error_of(h.ask(MessageType::column, column(1, 16, 0, {0, 1, 2}))).code, ErrorCode::out_of_order);
   EXPECT_EQ(h.error_of(h.ask(MessageType::column, column(0, 8, 0, {0, 300, 2}))).code, ErrorCode::bad_column);  // > 1
@@ -284,7 +289,6 @@ TEST(Session, StreamingWithLookaheadTakesTheFollowingColumnEarlyAndAColumnAfterT
   EXPECT_EQ(st.shots, 1u);
 }
 
-
 // ---- Zero runs: COLUMN bodies with their zeros as counts ----
 
 // The entries a COLUMN payload stands for, read back with the protocol's own decoder and reader.
@@ -313,8 +317,12 @@ struct Shape {
 };
 
 std::vector<Shape> column_shapes() {
-  std::vector<Shape> shapes{{"all zero", std::vector<uint16_t>(600, 0)}, {"no zero", {}}, {"alternating", {}},
-                            {"long runs", {}}, {"one zero", {0}}, {"one literal", {7}}};
+  std::vector<Shape> shapes{{"all zero", std::vector<uint16_t>(600, 0)},
+                            {"no zero", {}},
+                            {"alternating", {}},
+                            {"long runs", {}},
+                            {"one zero", {0}},
+                            {"one literal", {7}}};
   for (uint16_t k = 0; k < 600; ++k) shapes[1].m.push_back(static_cast<uint16_t>(k + 1));
   for (uint16_t k = 0; k < 601; ++k) shapes[2].m.push_back(k % 2 ? 0 : static_cast<uint16_t>(0xFF00 + k % 200));
   // Runs longer than one record can count, both kinds, and single ones between them.
@@ -388,17 +396,19 @@ void begin_scene(Harness& h, uint16_t n, protocol::SolveMode mode) {
             static_cast<uint8_t>(MessageType::ok));
   const uint16_t per_run = protocol::patches_per_payload(kPayload, 1);
   for (uint16_t first = 0; first < n; first = static_cast<uint16_t>(first + per_run))
-    ASSERT_EQ(h.ask(MessageType::patches, patches(first, std::min<uint16_t>(per_run, static_cast<uint16_t>(n - first)))).first.type,
-              static_cast<uint8_t>(MessageType::ok));
+    ASSERT_EQ(
+        h.ask(MessageType::patches, patches(first, std::min<uint16_t>(per_run, static_cast<uint16_t>(n - first)))).first.type,
+        static_cast<uint8_t>(MessageType::ok));
 }
 
 // Sends a column's runs until the target holds it, zero runs or dense.
 void upload_resident_column(Harness& h, uint16_t index, const std::vector<uint16_t>& m, bool zero_runs) {
   for (uint16_t offset = 0; offset < m.size();) {
     uint16_t count = std::min<uint16_t>(protocol::mantissas_per_payload(kPayload), static_cast<uint16_t>(m.size() - offset));
-    const std::vector<uint8_t> payload =
-        zero_runs ? encoded_column(index, 16, offset, m, &count)
-                  : column(index, 16, offset, std::vector<uint16_t>(m.begin() + offset, m.begin() + offset + count));
+    const std::vector<uint8_t> payload = zero_runs
+                                             ? encoded_column(index, 16, offset, m, &count)
+                                             : column(index, 16, offset,
+                                                      std::vector<uint16_t>(m.begin() + offset, m.begin() + offset + count));
     ASSERT_EQ(h.ask(MessageType::column, payload).first.type, static_cast<uint8_t>(MessageType::ok));
     offset = static_cast<uint16_t>(offset + count);
   }
@@ -410,7 +420,8 @@ TEST(Session, ZeroRunColumnsFillTheResidentMatrixExactlyAsDenseOnes) {
   for (Harness* h : {&dense, &runs}) begin_scene(*h, n, protocol::SolveMode::resident);
   for (uint16_t i = 0; i < n; ++i) {
     std::vector<uint16_t> m(n);  // zeros in runs, on the diagonal and alone
-    for (uint16_t j = 0; j < n; ++j) m[j] = (j % 9 < 4 || j == i || j == (i * 7) % n) ? 0 : static_cast<uint16_t>(900 + 13 * j + i);
+    for (uint16_t j = 0; j < n; ++j)
+      m[j] = (j % 9 < 4 || j == i || j == (i * 7) % n) ? 0 : static_cast<uint16_t>(900 + 13 * j + i);
     upload_resident_column(dense, i, m, false);
     upload_resident_column(runs, i, m, true);
   }

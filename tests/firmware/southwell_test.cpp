@@ -104,9 +104,9 @@ TEST(SouthwellCore, CapacityExactlyFilledWorksAndOneMoreIsRefusedWithoutTouching
 TEST(SouthwellCore, OneShotIsTheExactProductRoundedToNearest) {
   alignas(4) uint8_t arena[256];
   Solver s = make(arena, sizeof arena, 3, 1);
-  set(s, 0, 4, 0, 1000);        // the emitter
-  set(s, 1, 2, 32768, 0);       // ρ = 1/2
-  set(s, 2, 1, 49152, 0);       // ρ = 3/4
+  set(s, 0, 4, 0, 1000);   // the emitter
+  set(s, 1, 2, 32768, 0);  // ρ = 1/2
+  set(s, 2, 1, 49152, 0);  // ρ = 3/4
   ASSERT_EQ(solver_start(s), SolverError::none);
   EXPECT_EQ(s.report.emitted_power, 4000u);
 
@@ -142,11 +142,11 @@ struct RoundingCase {
 
 TEST(SouthwellCore, RoundsToNearestAndCarriesTheRemainder) {
   const RoundingCase cases[] = {
-      {3, 65535, 1, 32767},    // 1.499977 → 1; 0.499977 LSB = 32766.5 → 32767 held back
-      {5, 32768, 1, 16384},    // 1.25 → 1; 0.25 held back
-      {6, 40960, 2, -8192},    // 1.875 → 2; 0.125 given in advance
-      {6, 16384, 1, -16384},   // 0.75 → 1
-      {2, 16384, 0, 16384},    // 0.25 → 0: nothing is lost, all of it waits in the carry
+      {3, 65535, 1, 32767},   // 1.499977 → 1; 0.499977 LSB = 32766.5 → 32767 held back
+      {5, 32768, 1, 16384},   // 1.25 → 1; 0.25 held back
+      {6, 40960, 2, -8192},   // 1.875 → 2; 0.125 given in advance
+      {6, 16384, 1, -16384},  // 0.75 → 1
+      {2, 16384, 0, 16384},   // 0.25 → 0: nothing is lost, all of it waits in the carry
   };
   for (const RoundingCase& k : cases) {
     alignas(4) uint8_t arena[128];
@@ -172,7 +172,7 @@ TEST(SouthwellCore, UpdatesBelowOneLsbAddUpInsteadOfVanishing) {
   ASSERT_EQ(solver_start(s), SolverError::none);
   Columns columns(5);
   for (uint16_t i = 0; i < 4; ++i) columns.set(4, i, 16384);  // ½ · ¼ · 2 = ¼ LSB a shot
-  const uint32_t expected_b[4] = {0, 1, 1, 1};                 // ¼ → 0, ½ → 1, ¾ → 1, 1 → 1
+  const uint32_t expected_b[4] = {0, 1, 1, 1};                // ¼ → 0, ½ → 1, ¾ → 1, 1 → 1
   const int16_t expected_carry[4] = {16384, -32768, -16384, 0};
   for (int shot = 0; shot < 4; ++shot) {
     ASSERT_EQ(solver_next_shooter(s), shot);
@@ -278,9 +278,12 @@ TEST(SouthwellCore, ArenaArraysAreDisjointAndInside) {
     const uint16_t n = 7;  // odd: the 16-bit arrays need padding to stay word aligned
     Solver s = make(arena, sizeof arena, n, channels);
     const size_t values = size_t{n} * channels;
-    struct Range { const void* begin; size_t bytes; };
-    const Range ranges[] = {{s.area, n * 4u}, {s.radiosity, values * 4}, {s.unshot, values * 4},
-                            {s.reflectance, values * 2}, {s.carry, values * 2}};
+    struct Range {
+      const void* begin;
+      size_t bytes;
+    };
+    const Range ranges[] = {
+        {s.area, n * 4u}, {s.radiosity, values * 4}, {s.unshot, values * 4}, {s.reflectance, values * 2}, {s.carry, values * 2}};
     const auto* first = arena;
     const auto* last = arena + solver_arena_bytes(n, channels);
     for (size_t a = 0; a < 5; ++a) {

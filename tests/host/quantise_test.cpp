@@ -71,8 +71,7 @@ TEST(Quantise, RadiosityBoundMapsToTheChosenBits) {
     double e_max = 0;
     for (double e : p.emission) e_max = std::max(e_max, e);
     EXPECT_GE(q.radiosity_bound, e_max);  // B ≥ E always
-    for (std::size_t k = 0; k < p.emission.size(); ++k)
-      EXPECT_NEAR(q.emission[k], p.emission[k] * q.radiosity_scale, 0.5);
+    for (std::size_t k = 0; k < p.emission.size(); ++k) EXPECT_NEAR(q.emission[k], p.emission[k] * q.radiosity_scale, 0.5);
   }
 }
 
@@ -101,14 +100,12 @@ TEST(Quantise, DequantiseGivesTheExactIntegersBack) {
   const QuantisedScene q = quantise(p, {12, 24});
   const RadiosityProblem d = dequantise(q);
   for (int i = 0; i < 6; ++i)
-    for (int j = 0; j < 6; ++j)
-      EXPECT_EQ(d.F(i, j), std::ldexp(q.mantissa[static_cast<std::size_t>(j) * 6 + i], -q.shift[j]));
+    for (int j = 0; j < 6; ++j) EXPECT_EQ(d.F(i, j), std::ldexp(q.mantissa[static_cast<std::size_t>(j) * 6 + i], -q.shift[j]));
   for (std::size_t k = 0; k < q.emission.size(); ++k) {
     EXPECT_EQ(d.emission[k], q.emission[k]);
     EXPECT_EQ(d.reflectance[k] * 65536.0, q.reflectance[k]);
   }
 }
-
 
 // Three patches of equal area, 4-bit factors, every rounding worked by hand (column i holds F_ji;
 // shifts from column_shift: the largest factor still rounding into 4 bits):
@@ -123,8 +120,8 @@ TEST(Quantise, TheLossReportOfAHandWorkedProblem) {
   p.patch_count = 3;
   p.channel_count = 1;
   p.area = {1.0, 1.0, 1.0};
-  p.form_factors = {0.0, 0.3, 0.5,  //
-                    0.5, 0.0, 0.04375,  //
+  p.form_factors = {0.0,  0.3, 0.5,      //
+                    0.5,  0.0, 0.04375,  //
                     0.01, 0.3, 0.0};
   p.reflectance = {0.5, 0.5, 0.5};
   p.emission = {1.0, 0.0, 0.0};

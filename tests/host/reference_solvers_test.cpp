@@ -46,8 +46,7 @@ std::int64_t row_ops_per_step(std::string_view method, const RadiosityProblem& p
 }
 
 std::size_t at(const RadiosityProblem& p, int patch, int channel) {
-  return static_cast<std::size_t>(patch) * static_cast<std::size_t>(p.channel_count) +
-         static_cast<std::size_t>(channel);
+  return static_cast<std::size_t>(patch) * static_cast<std::size_t>(p.channel_count) + static_cast<std::size_t>(channel);
 }
 
 double max_abs(std::span<const double> v) {
@@ -103,8 +102,7 @@ double true_relative_residual(const RadiosityProblem& p, std::span<const double>
 //   formula loses about nε/(1 − ρ̄) relative in its division; Southwell adds one rounded increment
 //   per shot to B and to ΔB, which drifts B − ΔB from S by ≤ ε||B||_∞ per shot. Each of these is
 //   amplified by at most 1/(1 − q); 4(n + 3 + shots)ε||x*||_∞/(1 − q) covers them with room to spare.
-double error_bound(const RadiosityProblem& p, std::string_view method, const ReferenceResult& result,
-                   double solution_scale) {
+double error_bound(const RadiosityProblem& p, std::string_view method, const ReferenceResult& result, double solution_scale) {
   const double amplification = 1.0 / (1.0 - contraction(p));
   const double shots = method == "southwell" ? static_cast<double>(result.row_ops) : 0.0;
   const double residual_part = result.history.back().relative_residual * emission_norm(p) * amplification;
@@ -257,8 +255,7 @@ TEST_P(EveryMethod, MeaninglessOptionsAreRefused) {
 }
 
 TEST_P(EveryMethod, NoEmissionGivesZeroRadiosityWithoutWork) {
-  const RadiosityProblem p =
-      sphere_enclosure({1.0, 2.0, 3.0}, 3, std::vector<double>(9, 0.9), std::vector<double>(9, 0.0));
+  const RadiosityProblem p = sphere_enclosure({1.0, 2.0, 3.0}, 3, std::vector<double>(9, 0.9), std::vector<double>(9, 0.0));
   int observed = 0;
   ReferenceOptions options;
   options.observer = [&](std::int64_t, std::span<const double>) { ++observed; };
@@ -386,8 +383,7 @@ TEST_P(EveryMethod, StopsAtTheFirstSampleWithinTolerance) {
 // What the iterative methods must do.
 
 class IterativeMethod : public testing::TestWithParam<std::string_view> {};
-INSTANTIATE_TEST_SUITE_P(Reference, IterativeMethod, testing::Values("jacobi", "gauss-seidel", "southwell"),
-                         param_name);
+INSTANTIATE_TEST_SUITE_P(Reference, IterativeMethod, testing::Values("jacobi", "gauss-seidel", "southwell"), param_name);
 
 TEST_P(IterativeMethod, ObserverSeesEveryStepWithItsRowOps) {
   const std::string_view method = GetParam();
@@ -481,13 +477,10 @@ TEST(SweepMethods, HistoryIsTheResidualOfTheObservedIterate) {
     SCOPED_TRACE(std::string(method));
     std::vector<double> independent = {true_relative_residual(p, p.emission)};
     ReferenceOptions options = tight_options();
-    options.observer = [&](std::int64_t, std::span<const double> b) {
-      independent.push_back(true_relative_residual(p, b));
-    };
+    options.observer = [&](std::int64_t, std::span<const double> b) { independent.push_back(true_relative_residual(p, b)); };
     const ReferenceResult r = solve_with(method, p, options);
     ASSERT_EQ(independent.size(), r.history.size());
-    for (std::size_t k = 0; k < independent.size(); ++k)
-      EXPECT_NEAR(r.history[k].relative_residual, independent[k], 1e-13);
+    for (std::size_t k = 0; k < independent.size(); ++k) EXPECT_NEAR(r.history[k].relative_residual, independent[k], 1e-13);
   }
 }
 
@@ -602,9 +595,7 @@ TEST(SouthwellSolver, UnshotPowerNeverGrowsInClosedScenes) {
 
     std::vector<std::vector<double>> powers = {unshot_power_from_radiosity(p, p.emission)};
     ReferenceOptions options = tight_options();
-    options.observer = [&](std::int64_t, std::span<const double> b) {
-      powers.push_back(unshot_power_from_radiosity(p, b));
-    };
+    options.observer = [&](std::int64_t, std::span<const double> b) { powers.push_back(unshot_power_from_radiosity(p, b)); };
     const ReferenceResult r = solve_with("southwell", p, options);
     ASSERT_TRUE(r.converged);
     ASSERT_EQ(powers.size(), r.history.size());
@@ -657,14 +648,11 @@ TEST(SouthwellSolver, ReportsTheResidualOfItsShotRadiosityNotOfB) {
     }
   std::vector<double> b_residuals;
   ReferenceOptions options = tight_options();
-  options.observer = [&](std::int64_t, std::span<const double> b) {
-    b_residuals.push_back(true_relative_residual(p, b));
-  };
+  options.observer = [&](std::int64_t, std::span<const double> b) { b_residuals.push_back(true_relative_residual(p, b)); };
   const ReferenceResult r = solve_with("southwell", p, options);
   ASSERT_EQ(b_residuals.size() + 1, r.history.size());
   for (std::size_t k = 0; k < b_residuals.size(); ++k)
-    EXPECT_LE(b_residuals[k], std::sqrt(norm1 * norm_inf) * r.history[k + 1].relative_residual + 1e-13)
-        << "shot " << k + 1;
+    EXPECT_LE(b_residuals[k], std::sqrt(norm1 * norm_inf) * r.history[k + 1].relative_residual + 1e-13) << "shot " << k + 1;
 }
 
 }  // namespace

@@ -21,9 +21,7 @@ namespace {
 
 using protocol::SolveMode;
 
-QuantisedScene scene(int n, int channels, std::uint32_t seed = 5) {
-  return quantise(asymmetric_scene(n, channels, seed));
-}
+QuantisedScene scene(int n, int channels, std::uint32_t seed = 5) { return quantise(asymmetric_scene(n, channels, seed)); }
 
 void expect_identical(const FixedSolveResult& remote, const FixedSolveResult& local) {
   EXPECT_EQ(remote.radiosity_lsb, local.radiosity_lsb);
@@ -58,10 +56,9 @@ TEST(RemoteSolve, BothModesOverPipesAreBitIdenticalToTheCoreInProcess) {
   const QuantisedScene q = scene(100, 3);  // 100 RGB patches: resident at 264k, streaming at 16k
   for (bool lookahead : {true, false}) {
     const FixedSolveResult local = in_process(q, lookahead);
-    for (const auto& [profile, mode, expected] :
-         {std::tuple{"264k", TargetMode::automatic, SolveMode::resident},
-          std::tuple{"16k", TargetMode::automatic, SolveMode::streaming},
-          std::tuple{"264k", TargetMode::streaming, SolveMode::streaming}}) {
+    for (const auto& [profile, mode, expected] : {std::tuple{"264k", TargetMode::automatic, SolveMode::resident},
+                                                  std::tuple{"16k", TargetMode::automatic, SolveMode::streaming},
+                                                  std::tuple{"264k", TargetMode::streaming, SolveMode::streaming}}) {
       EmulatorTransport emulator({"--profile", profile});
       TargetLink link(emulator);
       link.handshake();
@@ -178,7 +175,8 @@ TEST(RemoteSolve, AKilledTargetGivesAClearErrorNotAHang) {
 // A link whose far end can be replaced, as a board that reboots comes back on the same port.
 class Reconnectable : public Transport {
  public:
-  explicit Reconnectable(std::vector<std::string> args) : args_(std::move(args)), inner_(std::make_unique<EmulatorTransport>(args_)) {}
+  explicit Reconnectable(std::vector<std::string> args)
+      : args_(std::move(args)), inner_(std::make_unique<EmulatorTransport>(args_)) {}
   void reboot() { inner_ = std::make_unique<EmulatorTransport>(args_); }
   std::string describe() const override { return inner_->describe(); }
   void write(std::span<const std::uint8_t> b) override { inner_->write(b); }
@@ -226,7 +224,6 @@ TEST(RemoteSolve, AMaterialChangeOnAResidentTargetSendsNoFormFactors) {
   EXPECT_GE(column_bytes, 50u * 50u * 2u);  // the matrix, which the re-solve did not send again
 }
 
-
 // An occluded scene from real form factors: two facing unit plates at distance 1, each cut into
 // k × k patches, a square occluder of half their side midway. Half of every column is 0 (its own
 // plate, in one run of k² entries) and pairs behind the occluder's middle are hidden.
@@ -243,7 +240,8 @@ RadiosityProblem occluded_plates(int k) {
   };
   for (const bool floor : {true, false})
     for (int a = 0; a < k; ++a)
-      for (int b = 0; b < k; ++b) scene.patches.push_back(square(a / double(k), b / double(k), 1.0 / k, floor ? 0.0 : 1.0, floor));
+      for (int b = 0; b < k; ++b)
+        scene.patches.push_back(square(a / double(k), b / double(k), 1.0 / k, floor ? 0.0 : 1.0, floor));
   scene.occluders.push_back(square(0.25, 0.25, 0.5, 0.5, true));
   formfactor::RaycastOptions options;
   options.samples_per_pair = 4;
@@ -314,7 +312,8 @@ TEST(RemoteSolve, ZeroRunsCutTheBytesOfAnOccludedUploadByWhatItsZerosImply) {
         if (j == 0 || c.mantissa[j - 1] != 0) ++runs;
       }
       zeros += static_cast<std::uint64_t>(column_zeros);
-      implied += static_cast<double>(std::max<std::int64_t>(0, 2 * column_zeros - 2 * (runs + 1))) - static_cast<double>(cobs_slack);
+      implied += static_cast<double>(std::max<std::int64_t>(0, 2 * column_zeros - 2 * (runs + 1))) -
+                 static_cast<double>(cobs_slack);
     }
     ASSERT_EQ(static_cast<double>(zeros), q.zero_fraction * n * n);
     // Long runs: their records cost less than half of what their zeros save, so this test has teeth.

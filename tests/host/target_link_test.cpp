@@ -26,7 +26,8 @@ class ScriptedTarget : public Transport {
       answers.pop_front();
       const protocol::FrameHeader h{static_cast<std::uint8_t>(type), 0, decoder_.frame().header.sequence, 77,
                                     static_cast<std::uint16_t>(payload.size())};
-      std::vector<std::uint8_t> scratch(payload.size() + protocol::kFrameOverhead), wire(protocol::frame_wire_bytes(payload.size()));
+      std::vector<std::uint8_t> scratch(payload.size() + protocol::kFrameOverhead),
+          wire(protocol::frame_wire_bytes(payload.size()));
       wire.resize(protocol::encode_frame(h, payload.data(), scratch.data(), scratch.size(), wire.data(), wire.size()));
       out_.insert(out_.end(), wire.begin(), wire.end());
     }

@@ -14,7 +14,9 @@ std::size_t texel_index(const Atlas& atlas, int x, int y) {
   return static_cast<std::size_t>(y) * static_cast<std::size_t>(atlas.width) + static_cast<std::size_t>(x);
 }
 
-int surface_of(const scene::PatchMesh& mesh, int patch) { return patch < 0 ? -1 : mesh.patches[static_cast<std::size_t>(patch)].surface; }
+int surface_of(const scene::PatchMesh& mesh, int patch) {
+  return patch < 0 ? -1 : mesh.patches[static_cast<std::size_t>(patch)].surface;
+}
 
 }  // namespace
 
@@ -22,7 +24,8 @@ std::vector<glm::dvec2> texel_corners(const Atlas& atlas, const scene::PatchMesh
   const scene::Patch& p = mesh.patches[static_cast<std::size_t>(patch)];
   std::vector<glm::dvec2> corners;
   for (int k = 0; k < p.vertex_count; ++k)
-    corners.push_back(atlas.uv[static_cast<std::size_t>(p.vertices[static_cast<std::size_t>(k)])] * glm::dvec2(atlas.width, atlas.height));
+    corners.push_back(atlas.uv[static_cast<std::size_t>(p.vertices[static_cast<std::size_t>(k)])] *
+                      glm::dvec2(atlas.width, atlas.height));
   return corners;
 }
 
@@ -61,8 +64,8 @@ std::vector<std::string> overlaps(const Atlas& atlas, const scene::PatchMesh& me
           owner_surface[t] = surface;
         }
         if (inside_convex(corners, centre, 1e-6) && atlas.texel_patch[t] != p)
-          problems.push_back("texel (" + std::to_string(x) + ", " + std::to_string(y) + ") lies inside patch " + std::to_string(p) +
-                             " but the atlas gives it to " + std::to_string(atlas.texel_patch[t]));
+          problems.push_back("texel (" + std::to_string(x) + ", " + std::to_string(y) + ") lies inside patch " +
+                             std::to_string(p) + " but the atlas gives it to " + std::to_string(atlas.texel_patch[t]));
       }
   }
   return problems;
@@ -80,8 +83,9 @@ std::vector<std::string> gutter_violations(const Atlas& atlas, const scene::Patc
           if (nx < 0 || ny < 0 || nx >= atlas.width || ny >= atlas.height) continue;
           const int there = surface_of(mesh, atlas.texel_patch[texel_index(atlas, nx, ny)]);
           if (there >= 0 && there != here)
-            problems.push_back("texels (" + std::to_string(x) + ", " + std::to_string(y) + ") of surface " + std::to_string(here) + " and (" +
-                               std::to_string(nx) + ", " + std::to_string(ny) + ") of surface " + std::to_string(there) + " are too close");
+            problems.push_back("texels (" + std::to_string(x) + ", " + std::to_string(y) + ") of surface " +
+                               std::to_string(here) + " and (" + std::to_string(nx) + ", " + std::to_string(ny) +
+                               ") of surface " + std::to_string(there) + " are too close");
         }
     }
   return problems;
@@ -103,8 +107,8 @@ std::vector<std::string> uvs_out_of_range(const Atlas& atlas, const scene::Patch
     for (int k = 0; k < patch.vertex_count; ++k) {
       const glm::dvec2 uv = atlas.uv[static_cast<std::size_t>(patch.vertices[static_cast<std::size_t>(k)])];
       if (!(uv.x >= 0.0 && uv.x <= 1.0 && uv.y >= 0.0 && uv.y <= 1.0))
-        problems.push_back("vertex " + std::to_string(patch.vertices[static_cast<std::size_t>(k)]) + " has UV (" + std::to_string(uv.x) + ", " +
-                           std::to_string(uv.y) + ")");
+        problems.push_back("vertex " + std::to_string(patch.vertices[static_cast<std::size_t>(k)]) + " has UV (" +
+                           std::to_string(uv.x) + ", " + std::to_string(uv.y) + ")");
     }
   return problems;
 }
@@ -125,8 +129,9 @@ std::vector<std::string> bilinear_leaks(const Atlas& atlas, const scene::PatchMe
         const int x0 = static_cast<int>(std::floor(point.x - 0.5)), y0 = static_cast<int>(std::floor(point.y - 0.5));
         for (int y = y0; y <= y0 + 1; ++y)
           for (int x = x0; x <= x0 + 1; ++x) {
-            const std::string where = "patch " + std::to_string(p) + " at (" + std::to_string(point.x) + ", " + std::to_string(point.y) +
-                                      ") reads texel (" + std::to_string(x) + ", " + std::to_string(y) + ")";
+            const std::string where = "patch " + std::to_string(p) + " at (" + std::to_string(point.x) + ", " +
+                                      std::to_string(point.y) + ") reads texel (" + std::to_string(x) + ", " + std::to_string(y) +
+                                      ")";
             if (x < 0 || y < 0 || x >= atlas.width || y >= atlas.height) {
               problems.push_back(where + " outside the atlas");
               continue;
@@ -137,7 +142,8 @@ std::vector<std::string> bilinear_leaks(const Atlas& atlas, const scene::PatchMe
               continue;
             }
             const int source_surface = surface_of(mesh, atlas.texel_patch[static_cast<std::size_t>(source)]);
-            if (source_surface != surface) problems.push_back(where + ", which repeats surface " + std::to_string(source_surface));
+            if (source_surface != surface)
+              problems.push_back(where + ", which repeats surface " + std::to_string(source_surface));
           }
       }
   }

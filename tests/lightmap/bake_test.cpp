@@ -41,12 +41,16 @@ SurfaceMap surface_map(const Atlas& atlas, const scene::PatchMesh& mesh, int pat
   return {position(0), position(1) - position(0), position(2) - position(0), t[0], t[1] - t[0], t[2] - t[0]};
 }
 
-glm::vec3 pixel(const image::LinearImage& image, std::size_t t) { return image.at(static_cast<int>(t % static_cast<std::size_t>(image.width)), static_cast<int>(t / static_cast<std::size_t>(image.width))); }
+glm::vec3 pixel(const image::LinearImage& image, std::size_t t) {
+  return image.at(static_cast<int>(t % static_cast<std::size_t>(image.width)),
+                  static_cast<int>(t / static_cast<std::size_t>(image.width)));
+}
 
 LightmapValues distinct_patch_values(const scene::PatchMesh& mesh) {
   LightmapValues values;
   for (std::size_t p = 0; p < mesh.patches.size(); ++p)
-    values.per_patch.push_back({static_cast<double>(p) + 1.0, 0.25 * static_cast<double>(p), static_cast<double>(mesh.patches[p].surface)});
+    values.per_patch.push_back(
+        {static_cast<double>(p) + 1.0, 0.25 * static_cast<double>(p), static_cast<double>(mesh.patches[p].surface)});
   return values;
 }
 
@@ -64,7 +68,8 @@ TEST(BakeFlat, EveryCoveredTexelIsThePatchUnderItsCentreExactly) {
       for (int x = 0; x < atlas.width; ++x) {
         // Strictly inside (a centre on a shared edge may go to either patch).
         if (!inside_convex(corners, {x + 0.5, y + 0.5}, 1e-6)) continue;
-        EXPECT_EQ(image.at(x, y), glm::vec3(values.per_patch[static_cast<std::size_t>(p)])) << "texel " << x << ", " << y << " in patch " << p;
+        EXPECT_EQ(image.at(x, y), glm::vec3(values.per_patch[static_cast<std::size_t>(p)]))
+            << "texel " << x << ", " << y << " in patch " << p;
         ++checked;
       }
   }
@@ -79,18 +84,22 @@ TEST(BakeSmooth, InterpolatesAffineValuesExactlyOnQuadsOfAnyShapeAndTriangles) {
   // bilinear map shows as a wrong value.
   const scene::PatchMesh mesh = mixed_mesh();
   const Atlas atlas = build_atlas(mesh);
-  const auto affine = [](glm::dvec3 p) { return glm::dvec3(1.0 + 2.0 * p.x - p.y, 0.5 * p.y + 3.0 * p.z, 2.0 + p.x + p.y + p.z); };
+  const auto affine = [](glm::dvec3 p) {
+    return glm::dvec3(1.0 + 2.0 * p.x - p.y, 0.5 * p.y + 3.0 * p.z, 2.0 + p.x + p.y + p.z);
+  };
   LightmapValues values;
   for (const glm::dvec3& p : mesh.positions) values.per_vertex.push_back(affine(p));
   const image::LinearImage image = bake_lightmap(atlas, mesh, values);
   for (std::size_t t = 0; t < atlas.texel_patch.size(); ++t) {
     const int p = atlas.texel_patch[t];
     if (p < 0) continue;
-    const glm::dvec2 centre(static_cast<double>(t % static_cast<std::size_t>(atlas.width)) + 0.5, static_cast<double>(t / static_cast<std::size_t>(atlas.width)) + 0.5);
+    const glm::dvec2 centre(static_cast<double>(t % static_cast<std::size_t>(atlas.width)) + 0.5,
+                            static_cast<double>(t / static_cast<std::size_t>(atlas.width)) + 0.5);
     const glm::dvec3 expected = affine(surface_map(atlas, mesh, p).world(centre));
     const glm::vec3 got = pixel(image, t);
     for (int c = 0; c < 3; ++c)
-      EXPECT_NEAR(got[c], expected[c], 1e-5 * std::max(1.0, std::abs(expected[c]))) << "texel " << t << " patch " << p << " channel " << c;
+      EXPECT_NEAR(got[c], expected[c], 1e-5 * std::max(1.0, std::abs(expected[c])))
+          << "texel " << t << " patch " << p << " channel " << c;
   }
 }
 
@@ -156,12 +165,14 @@ TEST(BakeDilation, GutterTexelsRepeatTheNearestTexelOfTheirOwnChart) {
         // Brute force: the nearest covered texels of this chart; the value must be one of theirs.
         long long best = std::numeric_limits<long long>::max();
         for (std::size_t c : covered) {
-          const long long dx = static_cast<long long>(c % static_cast<std::size_t>(atlas.width)) - x, dy = static_cast<long long>(c / static_cast<std::size_t>(atlas.width)) - y;
+          const long long dx = static_cast<long long>(c % static_cast<std::size_t>(atlas.width)) - x,
+                          dy = static_cast<long long>(c / static_cast<std::size_t>(atlas.width)) - y;
           best = std::min(best, dx * dx + dy * dy);
         }
         bool matches = false;
         for (std::size_t c : covered) {
-          const long long dx = static_cast<long long>(c % static_cast<std::size_t>(atlas.width)) - x, dy = static_cast<long long>(c / static_cast<std::size_t>(atlas.width)) - y;
+          const long long dx = static_cast<long long>(c % static_cast<std::size_t>(atlas.width)) - x,
+                          dy = static_cast<long long>(c / static_cast<std::size_t>(atlas.width)) - y;
           if (dx * dx + dy * dy == best && pixel(image, c) == image.at(x, y)) matches = true;
         }
         EXPECT_TRUE(matches) << "texel " << x << ", " << y << " of surface " << chart.surface;
@@ -194,8 +205,8 @@ TEST(BakeSmooth, BilinearSamplingInsideAPatchReadsOnlyItsOwnSurface) {
         const int x0 = static_cast<int>(std::floor(q.x - 0.5)), y0 = static_cast<int>(std::floor(q.y - 0.5));
         const double fx = q.x - 0.5 - x0, fy = q.y - 0.5 - y0;
         const auto texel = [&](int x, int y) { return static_cast<double>(image.at(x, y).x); };
-        const double sample = (1 - fx) * (1 - fy) * texel(x0, y0) + fx * (1 - fy) * texel(x0 + 1, y0) + (1 - fx) * fy * texel(x0, y0 + 1) +
-                              fx * fy * texel(x0 + 1, y0 + 1);
+        const double sample = (1 - fx) * (1 - fy) * texel(x0, y0) + fx * (1 - fy) * texel(x0 + 1, y0) +
+                              (1 - fx) * fy * texel(x0, y0 + 1) + fx * fy * texel(x0 + 1, y0 + 1);
         EXPECT_NEAR(sample, expected, 1e-6) << "patch " << p << " at " << q.x << ", " << q.y;
       }
   }

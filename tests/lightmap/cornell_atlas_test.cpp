@@ -18,7 +18,8 @@ namespace {
 using namespace testing;
 
 const scene::PatchMesh& cornell_mesh() {
-  static const scene::PatchMesh mesh = scene::mesh_scene(scene::load_scene(scene::testing::project_scene("cornell-box.obj")).scene);
+  static const scene::PatchMesh mesh = scene::mesh_scene(
+      scene::load_scene(scene::testing::project_scene("cornell-box.obj")).scene);
   return mesh;
 }
 
@@ -28,8 +29,8 @@ TEST(CornellAtlas, EveryPatchChartedInRangeWithinTheLimit) {
   EXPECT_LE(atlas.width, 4096);
   EXPECT_LE(atlas.height, 4096);
   EXPECT_DOUBLE_EQ(atlas.texels_per_unit, 4.0 / mesh.patch_size);  // the default fits: not lowered
-  std::cout << "Cornell box: " << mesh.patches.size() << " patches, " << atlas.charts.size() << " charts, atlas " << atlas.width << " × "
-            << atlas.height << " at " << atlas.texels_per_unit << " texels per unit\n";
+  std::cout << "Cornell box: " << mesh.patches.size() << " patches, " << atlas.charts.size() << " charts, atlas " << atlas.width
+            << " × " << atlas.height << " at " << atlas.texels_per_unit << " texels per unit\n";
   EXPECT_TRUE(uvs_out_of_range(atlas, mesh).empty()) << first_lines(uvs_out_of_range(atlas, mesh));
   EXPECT_TRUE(overlaps(atlas, mesh).empty()) << first_lines(overlaps(atlas, mesh));
   EXPECT_TRUE(gutter_violations(atlas, mesh, 2).empty()) << first_lines(gutter_violations(atlas, mesh, 2));

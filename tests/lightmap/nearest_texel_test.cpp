@@ -21,7 +21,8 @@ TEST(NearestSeed, IsTheExactEuclideanNearestOnRandomMasks) {
     std::vector<bool> seed(static_cast<std::size_t>(width * height));
     std::vector<int> seeds;
     for (int t = 0; t < width * height; ++t)
-      if (std::uniform_real_distribution<double>(0, 1)(random) < density) seed[static_cast<std::size_t>(t)] = true, seeds.push_back(t);
+      if (std::uniform_real_distribution<double>(0, 1)(random) < density)
+        seed[static_cast<std::size_t>(t)] = true, seeds.push_back(t);
     const std::vector<int> nearest = nearest_seed(seed, width, height);
     for (int t = 0; t < width * height; ++t) {
       const int n = nearest[static_cast<std::size_t>(t)];

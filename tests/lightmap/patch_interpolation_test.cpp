@@ -12,11 +12,11 @@ glm::dvec2 bilinear(const PatchPolygon& q, double s, double t) {
 // Inverting the forward bilinear map: at the image of (s, t) the weights are those of (s, t).
 TEST(InterpolationWeights, InvertTheBilinearMapOfSkewedAndTaperedQuads) {
   const PatchPolygon quads[] = {
-      {{{{0, 0}, {4, 0}, {4, 4}, {0, 4}}}, 4},                   // square
-      {{{{0, 0}, {4, 1}, {5, 5}, {1, 4}}}, 4},                   // parallelogram (the equation is linear)
-      {{{{0, 0}, {6, 0}, {4, 3}, {2, 3}}}, 4},                   // trapezoid
+      {{{{0, 0}, {4, 0}, {4, 4}, {0, 4}}}, 4},                    // square
+      {{{{0, 0}, {4, 1}, {5, 5}, {1, 4}}}, 4},                    // parallelogram (the equation is linear)
+      {{{{0, 0}, {6, 0}, {4, 3}, {2, 3}}}, 4},                    // trapezoid
       {{{{0.3, 0.1}, {5.2, -0.7}, {6.1, 4.4}, {-0.2, 3.1}}}, 4},  // general convex quad
-      {{{{0, 0}, {0, 4}, {4, 4}, {4, 0}}}, 4},                   // clockwise
+      {{{{0, 0}, {0, 4}, {4, 4}, {4, 0}}}, 4},                    // clockwise
   };
   for (const PatchPolygon& quad : quads)
     for (double s : {0.0, 0.1, 0.5, 0.77, 1.0})
@@ -43,8 +43,8 @@ TEST(InterpolationWeights, BarycentricOnATriangle) {
 TEST(Contains, InsideOnTheEdgeAndOutside) {
   const PatchPolygon triangle{{{{0, 0}, {4, 0}, {0, 4}, {0, 0}}}, 3};
   EXPECT_TRUE(contains(triangle, {1, 1}));
-  EXPECT_TRUE(contains(triangle, {2, 2}));       // on the hypotenuse
-  EXPECT_TRUE(contains(triangle, {0, 0}));       // a corner
+  EXPECT_TRUE(contains(triangle, {2, 2}));  // on the hypotenuse
+  EXPECT_TRUE(contains(triangle, {0, 0}));  // a corner
   EXPECT_FALSE(contains(triangle, {2.01, 2}));
   EXPECT_FALSE(contains(triangle, {-0.01, 1}));
 }

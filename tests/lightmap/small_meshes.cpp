@@ -23,7 +23,8 @@ void add_patch(scene::PatchMesh& mesh, int surface, std::initializer_list<int> v
   glm::dvec3 twice_area(0.0), sum(0.0);
   for (int k = 0; k < patch.vertex_count; ++k) {
     const glm::dvec3 a = mesh.positions[static_cast<std::size_t>(patch.vertices[static_cast<std::size_t>(k)])];
-    const glm::dvec3 b = mesh.positions[static_cast<std::size_t>(patch.vertices[static_cast<std::size_t>((k + 1) % patch.vertex_count)])];
+    const glm::dvec3 b =
+        mesh.positions[static_cast<std::size_t>(patch.vertices[static_cast<std::size_t>((k + 1) % patch.vertex_count)])];
     twice_area += glm::cross(a, b);
     sum += a;
   }
@@ -66,11 +67,12 @@ scene::PatchMesh mixed_mesh() {
   scene::PatchMesh mesh;
   mesh.patch_size = 1.0;
   mesh.grey = false;
-  add_grid(mesh, 3, 2, {0, 0, 0}, {3, 0, 0}, {0, 2, 0});                                  // a wall facing +z
-  add_grid(mesh, 2, 2, {5, 0, 1}, {0, 0, 2}, {1.5, 0, 0}, 0.5);                            // tapered, facing +y
-  add_grid(mesh, 2, 2, {0, 5, 3}, {glm::sqrt(2.0), glm::sqrt(2.0), 0}, {-glm::sqrt(2.0), glm::sqrt(2.0), 0});  // a 2 × 2 square turned 45° about z
-  add_triangle(mesh, {10, 0, 0}, {12.5, 0.3, 0.2}, {10.4, 1.9, 1.0});                      // oblique
-  add_triangle(mesh, {-3, -3, -3}, {-3, -1, -3}, {-3, -3, -0.5});                          // facing −x
+  add_grid(mesh, 3, 2, {0, 0, 0}, {3, 0, 0}, {0, 2, 0});         // a wall facing +z
+  add_grid(mesh, 2, 2, {5, 0, 1}, {0, 0, 2}, {1.5, 0, 0}, 0.5);  // tapered, facing +y
+  add_grid(mesh, 2, 2, {0, 5, 3}, {glm::sqrt(2.0), glm::sqrt(2.0), 0},
+           {-glm::sqrt(2.0), glm::sqrt(2.0), 0});                      // a 2 × 2 square turned 45° about z
+  add_triangle(mesh, {10, 0, 0}, {12.5, 0.3, 0.2}, {10.4, 1.9, 1.0});  // oblique
+  add_triangle(mesh, {-3, -3, -3}, {-3, -1, -3}, {-3, -3, -0.5});      // facing −x
   return mesh;
 }
 

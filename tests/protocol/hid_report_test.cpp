@@ -59,9 +59,7 @@ TEST(HidReport, FinishFramesBytesAlreadyInPlace) {
   for (std::size_t i = 3; i < kHidReportBytes; ++i) EXPECT_EQ(report[i], 0) << "padding at " << i;
 }
 
-HidReportStatus status_of(std::vector<std::uint8_t> report) {
-  return decode_hid_report(report.data(), report.size()).status;
-}
+HidReportStatus status_of(std::vector<std::uint8_t> report) { return decode_hid_report(report.data(), report.size()).status; }
 
 TEST(HidReport, DecodeClassifiesEachShape) {
   const std::vector<std::uint8_t> ok{2, 0x10, 0x20, 0, 0};

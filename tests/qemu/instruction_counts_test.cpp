@@ -21,8 +21,8 @@ std::uint32_t ticks(std::int64_t instructions, double ratio, double phase) {
 std::string counter_text(double ratio, double phase, const std::vector<std::int64_t>& shots) {
   std::ostringstream out;
   char line[160];
-  std::snprintf(line, sizeof line, "radbake-calibration instructions=0x%08x ticks=0x%08x empty_window_ticks=0x%08x \n",
-                1000000u, ticks(1000000, ratio, phase), ticks(5, ratio, phase));
+  std::snprintf(line, sizeof line, "radbake-calibration instructions=0x%08x ticks=0x%08x empty_window_ticks=0x%08x \n", 1000000u,
+                ticks(1000000, ratio, phase), ticks(5, ratio, phase));
   out << line;
   for (const std::int64_t k : shots) {
     std::snprintf(line, sizeof line, "radbake-shot ticks=0x%08x \n", ticks(k + 5, ratio, phase));

@@ -140,19 +140,21 @@ int count(const std::string& board, const std::string& scene, int patches, int s
   for (const std::uint32_t t : counts.shot_ticks) raw_ticks += t;
   const auto [low, high] = std::minmax_element(shot.per_shot.begin(), shot.per_shot.end());
   const UpdatePaths paths = replay_paths(q, solve.max_shots, solve.lookahead);
-  std::printf("{\"board\": \"%s\", \"scene\": \"%s\", \"mode\": \"%s\", \"patches\": %d, \"channels\": %d, \"shots\": %zu, \"icount_shift\": %d, "
-              "\"ticks_per_instruction\": %.6f, \"expected_ticks_per_instruction\": %.6f, \"empty_window\": %lld, "
-              "\"worst_rounding\": %.3f, \"raw_ticks\": %llu, \"instructions\": %lld, \"per_shot\": %.2f, "
-              "\"per_shot_min\": %lld, \"per_shot_max\": %lld, \"per_receiver_channel\": %.3f, \"per_nonzero_update\": %.3f, "
-              "\"paths_per_shot\": {\"moved\": %.2f, \"carry_only\": %.2f, \"zero_factor\": %.2f}, \"digest\": \"%016llx\"}\n",
-              board.c_str(), scene.c_str(), mode == protocol::SolveMode::resident ? "resident" : "streaming", patches, q.channel_count,
-              shot.per_shot.size(), shift, shot.ticks_per_instruction, expected_ratio,
-              static_cast<long long>(shot.empty_window), shot.worst_rounding, static_cast<unsigned long long>(raw_ticks),
-              static_cast<long long>(shot.total()), static_cast<double>(shot.total()) / n_shots, static_cast<long long>(*low),
-              static_cast<long long>(*high), static_cast<double>(shot.total()) / updates,
-              static_cast<double>(shot.total()) / static_cast<double>(paths.moved + paths.carry_only),
-              static_cast<double>(paths.moved) / n_shots, static_cast<double>(paths.carry_only) / n_shots,
-              static_cast<double>(paths.zero_factor) / n_shots, static_cast<unsigned long long>(digest(shot.per_shot)));
+  std::printf(
+      "{\"board\": \"%s\", \"scene\": \"%s\", \"mode\": \"%s\", \"patches\": %d, \"channels\": %d, \"shots\": %zu, "
+      "\"icount_shift\": %d, "
+      "\"ticks_per_instruction\": %.6f, \"expected_ticks_per_instruction\": %.6f, \"empty_window\": %lld, "
+      "\"worst_rounding\": %.3f, \"raw_ticks\": %llu, \"instructions\": %lld, \"per_shot\": %.2f, "
+      "\"per_shot_min\": %lld, \"per_shot_max\": %lld, \"per_receiver_channel\": %.3f, \"per_nonzero_update\": %.3f, "
+      "\"paths_per_shot\": {\"moved\": %.2f, \"carry_only\": %.2f, \"zero_factor\": %.2f}, \"digest\": \"%016llx\"}\n",
+      board.c_str(), scene.c_str(), mode == protocol::SolveMode::resident ? "resident" : "streaming", patches, q.channel_count,
+      shot.per_shot.size(), shift, shot.ticks_per_instruction, expected_ratio, static_cast<long long>(shot.empty_window),
+      shot.worst_rounding, static_cast<unsigned long long>(raw_ticks), static_cast<long long>(shot.total()),
+      static_cast<double>(shot.total()) / n_shots, static_cast<long long>(*low), static_cast<long long>(*high),
+      static_cast<double>(shot.total()) / updates,
+      static_cast<double>(shot.total()) / static_cast<double>(paths.moved + paths.carry_only),
+      static_cast<double>(paths.moved) / n_shots, static_cast<double>(paths.carry_only) / n_shots,
+      static_cast<double>(paths.zero_factor) / n_shots, static_cast<unsigned long long>(digest(shot.per_shot)));
   return 0;
 }
 
@@ -182,10 +184,11 @@ int link_throughput(const std::string& board, int patches, int runs) {
                                           : (sorted[sorted.size() / 2 - 1] + sorted[sorted.size() / 2]) / 2;
   std::string each;
   for (const double r : rates) each += (each.empty() ? "" : ", ") + std::to_string(static_cast<long long>(std::lround(r)));
-  std::printf("{\"board\": \"%s\", \"patches\": %d, \"bytes_sent\": %llu, \"bytes_received\": %llu, \"frames\": %llu, "
-              "\"bytes_per_second\": [%s], \"median_bytes_per_second\": %.0f}\n",
-              board.c_str(), patches, static_cast<unsigned long long>(bytes), static_cast<unsigned long long>(received),
-              static_cast<unsigned long long>(frames), each.c_str(), median);
+  std::printf(
+      "{\"board\": \"%s\", \"patches\": %d, \"bytes_sent\": %llu, \"bytes_received\": %llu, \"frames\": %llu, "
+      "\"bytes_per_second\": [%s], \"median_bytes_per_second\": %.0f}\n",
+      board.c_str(), patches, static_cast<unsigned long long>(bytes), static_cast<unsigned long long>(received),
+      static_cast<unsigned long long>(frames), each.c_str(), median);
   return 0;
 }
 

@@ -34,7 +34,8 @@ std::string missing(const char* board) {
   const QemuBoard* b = find_qemu_board(board);
   if (b == nullptr) return std::string("no board ") + board;
   if (::access(qemu_image_path(*b).c_str(), R_OK) != 0)
-    return "no image at " + qemu_image_path(*b) + " (cmake --preset " + b->folder + " && cmake --build --preset " + b->folder + ")";
+    return "no image at " + qemu_image_path(*b) + " (cmake --preset " + b->folder + " && cmake --build --preset " + b->folder +
+           ")";
   if (::system("qemu-system-arm --version >/dev/null 2>&1") != 0) return "qemu-system-arm is not installed";
   return "";
 }
@@ -72,9 +73,9 @@ FixedSolveResult on_emulator(const QuantisedScene& q, const char* profile, Solve
 
 // The Cornell-box colours in a unit cube (six patches, Howell's exact factors): fits everywhere.
 QuantisedScene cornell_cube() {
-  return quantise(cube_room(3, {0.63, 0.06, 0.04, 0.14, 0.45, 0.09, 0.73, 0.73, 0.73, 0.73, 0.73, 0.73, 0.73,
-                                0.73, 0.73, 0.73, 0.73, 0.73},
-                            {0, 0, 0, 0, 0, 0, 0, 0, 0, 12, 12, 12, 0, 0, 0, 0, 0, 0}));
+  return quantise(
+      cube_room(3, {0.63, 0.06, 0.04, 0.14, 0.45, 0.09, 0.73, 0.73, 0.73, 0.73, 0.73, 0.73, 0.73, 0.73, 0.73, 0.73, 0.73, 0.73},
+                {0, 0, 0, 0, 0, 0, 0, 0, 0, 12, 12, 12, 0, 0, 0, 0, 0, 0}));
 }
 
 TEST(QemuTarget, EachImageSolvesTheCornellCubeBitIdenticallyToTheEmulator) {
@@ -132,9 +133,7 @@ class DamageFirstFrames : public Transport {
     ++frames_;
     inner_.write(frame);
   }
-  std::size_t read(std::span<std::uint8_t> out, std::chrono::milliseconds timeout) override {
-    return inner_.read(out, timeout);
-  }
+  std::size_t read(std::span<std::uint8_t> out, std::chrono::milliseconds timeout) override { return inner_.read(out, timeout); }
 
  private:
   Transport& inner_;
@@ -150,7 +149,7 @@ TEST(QemuTarget, ACorruptedAndATruncatedFrameAreRefusedByTheImageAndRecoveredFro
     QemuMachine machine(QemuTarget{c.board});
     DamageFirstFrames damaged(machine);
     TargetLink link(damaged, {std::chrono::milliseconds(3000), 8});  // a refusal, never a timeout, must bring the resend
-    link.handshake();  // its first two sends are the damaged frames
+    link.handshake();                                                // its first two sends are the damaged frames
     EXPECT_EQ(damaged.corrupted, 1);
     EXPECT_EQ(damaged.truncated, 1);
     // Both were refused by the image with an ERROR (not ignored until a timeout), and resent.

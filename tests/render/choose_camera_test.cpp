@@ -58,8 +58,8 @@ TEST(DefaultCamera, SeesTheCornellBoxThroughItsOpenFrontWithAllFiveWalls) {
   for (int s : c.mesh.vertex_surface) values.push_back(glm::dvec3(s + 1));
   const int n = 128;
   const image::LinearImage image = render_view(c.mesh, c.triangles, values, chosen.camera, {.width = n, .height = n});
-  std::map<int, int> pixels;          // surface → pixel count
-  std::map<int, double> column_sum;   // surface → sum of its pixels' columns
+  std::map<int, int> pixels;         // surface → pixel count
+  std::map<int, double> column_sum;  // surface → sum of its pixels' columns
   for (int y = 0; y < n; ++y)
     for (int x = 0; x < n; ++x) {
       const float v = image.at(x, y).r;
@@ -106,7 +106,8 @@ TEST(DefaultCamera, LooksAtTheFrontOfALoneQuadAndIntoAClosedRoom) {
   });
   const scene::Scene room_scene = testing::scene_for(room, 6);
   const std::vector<ViewTriangle> room_triangles = view_triangles(room_scene, room);
-  for (const ViewTriangle& t : room_triangles) ASSERT_GT(glm::dot(t.normal, glm::dvec3(0.5) - room.positions[static_cast<std::size_t>(t.vertices[0])]), 0.0);
+  for (const ViewTriangle& t : room_triangles)
+    ASSERT_GT(glm::dot(t.normal, glm::dvec3(0.5) - room.positions[static_cast<std::size_t>(t.vertices[0])]), 0.0);
   const ChosenCamera inside = choose_camera(room_scene, room, room_triangles, std::nullopt, 1.0);
   EXPECT_EQ(inside.camera.eye, glm::dvec3(0.5));
   EXPECT_EQ(inside.camera.vertical_fov_degrees, 90.0);
@@ -156,8 +157,8 @@ TEST(CameraPlacement, BehindTheBackWallTheViewShowsItsBack) {
   const ViewCamera behind = parse_camera("278,273,1500,278,273,0,0,1,0,40");
   RenderOptions options{.width = 16, .height = 16};
   options.back_face = {0.5f, 0.25f, 0.125f};
-  const image::LinearImage image =
-      render_view(c.mesh, c.triangles, std::vector<glm::dvec3>(c.mesh.positions.size(), glm::dvec3(1.0)), behind, options);
+  const image::LinearImage image = render_view(
+      c.mesh, c.triangles, std::vector<glm::dvec3>(c.mesh.positions.size(), glm::dvec3(1.0)), behind, options);
   EXPECT_EQ(image.at(8, 8), options.back_face);
 }
 

@@ -33,8 +33,8 @@ image::LinearImage render(const scene::PatchMesh& mesh, const std::vector<glm::d
 TEST(Rasteriser, AQuadSeenHeadOnCoversThePredictedPixelsWithInterpolatedValues) {
   const scene::PatchMesh mesh = quads({{{{-0.6, -0.3, 0}, {0.4, -0.3, 0}, {0.4, 0.5, 0}, {-0.6, 0.5, 0}}}});
   auto f = [](const glm::dvec3& p) { return 2.0 + p.x + 0.5 * p.y; };
-  const image::LinearImage image =
-      render(mesh, values_of(mesh, f), {{0, 0, 1}, {0, 0, 0}, {0, 1, 0}, 90.0}, {.width = 16, .height = 12});
+  const image::LinearImage image = render(mesh, values_of(mesh, f), {{0, 0, 1}, {0, 0, 0}, {0, 1, 0}, 90.0},
+                                          {.width = 16, .height = 12});
   ASSERT_EQ(image.width, 16);
   ASSERT_EQ(image.height, 12);
   int covered = 0;
@@ -103,7 +103,8 @@ TEST(Rasteriser, TheNearerOfTwoQuadsWinsInEitherDrawingOrder) {
     for (int y = 0; y < 20; ++y)
       for (int x = 0; x < 20; ++x) {
         const bool near_pixel = x >= 5 && x <= 14 && y >= 5 && y <= 14;
-        EXPECT_FLOAT_EQ(image.at(x, y).r, near_pixel ? 1.0f : 2.0f) << "pixel " << x << ", " << y << (near_first ? " near first" : " far first");
+        EXPECT_FLOAT_EQ(image.at(x, y).r, near_pixel ? 1.0f : 2.0f)
+            << "pixel " << x << ", " << y << (near_first ? " near first" : " far first");
       }
   }
 }

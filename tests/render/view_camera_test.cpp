@@ -54,8 +54,10 @@ TEST(ParseCamera, CountsTheNumbers) {
 }
 
 TEST(ParseCamera, RefusesCamerasThatCannotLook) {
-  EXPECT_NE(error_of([] { parse_camera("1,2,3,1,2,3,0,1,0,45"); }).find("the eye and the target are the same point"), std::string::npos);
-  EXPECT_NE(error_of([] { parse_camera("0,0,0,0,5,0,0,1,0,45"); }).find("up vector lies along the view direction"), std::string::npos);
+  EXPECT_NE(error_of([] { parse_camera("1,2,3,1,2,3,0,1,0,45"); }).find("the eye and the target are the same point"),
+            std::string::npos);
+  EXPECT_NE(error_of([] { parse_camera("0,0,0,0,5,0,0,1,0,45"); }).find("up vector lies along the view direction"),
+            std::string::npos);
   EXPECT_NE(error_of([] { parse_camera("0,0,0,0,0,-1,0,0,0,45"); }).find("up vector has length zero"), std::string::npos);
   EXPECT_NE(error_of([] { parse_camera("0,0,0,0,0,-1,0,1,0,0"); }).find("strictly between 0 and 180"), std::string::npos);
   EXPECT_NE(error_of([] { parse_camera("0,0,0,0,0,-1,0,1,0,180"); }).find("strictly between 0 and 180"), std::string::npos);

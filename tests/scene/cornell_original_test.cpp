@@ -19,7 +19,9 @@ const LoadResult& box() {
   return result;
 }
 
-const Material& material_of(const Scene& scene, const Surface& s) { return scene.materials[static_cast<std::size_t>(s.material)]; }
+const Material& material_of(const Scene& scene, const Surface& s) {
+  return scene.materials[static_cast<std::size_t>(s.material)];
+}
 
 TEST(CornellOriginal, SurfacesAndMaterials) {
   const Scene& scene = box().scene;

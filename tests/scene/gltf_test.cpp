@@ -101,8 +101,8 @@ tinygltf::Model model(const std::vector<float>& p = positions(), const std::vect
   lamp.name = "lamp";
   lamp.pbrMetallicRoughness.baseColorFactor = {0.8, 0.8, 0.8, 1.0};
   lamp.emissiveFactor = {1.0, 0.5, 0.25};
-  lamp.extensions["KHR_materials_emissive_strength"] =
-      tinygltf::Value(tinygltf::Value::Object{{"emissiveStrength", tinygltf::Value(4.0)}});
+  lamp.extensions["KHR_materials_emissive_strength"] = tinygltf::Value(
+      tinygltf::Value::Object{{"emissiveStrength", tinygltf::Value(4.0)}});
   m.materials = {floor, lamp};
   tinygltf::Primitive a;
   a.attributes["POSITION"] = 0;
@@ -227,7 +227,8 @@ TEST(Gltf, NanPositionIsRefused) {
     FAIL() << "loaded";
   } catch (const SceneError& e) {
     EXPECT_EQ(e.file(), path.string());
-    EXPECT_NE(e.reason().find("meshes[0].primitives[0] ('room'): POSITION 3 is (nan, 0, 0), not a finite point"), std::string::npos)
+    EXPECT_NE(e.reason().find("meshes[0].primitives[0] ('room'): POSITION 3 is (nan, 0, 0), not a finite point"),
+              std::string::npos)
         << e.what();
   }
 }

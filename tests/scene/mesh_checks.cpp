@@ -57,7 +57,8 @@ std::vector<std::string> duplicate_vertices(const PatchMesh& mesh, double tolera
     vertices.erase(std::unique(vertices.begin(), vertices.end()), vertices.end());
     for (std::size_t i = 0; i < vertices.size(); ++i) {
       for (std::size_t j = i + 1; j < vertices.size(); ++j) {
-        if (glm::length(mesh.positions[static_cast<std::size_t>(vertices[i])] - mesh.positions[static_cast<std::size_t>(vertices[j])]) <= tolerance) {
+        if (glm::length(mesh.positions[static_cast<std::size_t>(vertices[i])] -
+                        mesh.positions[static_cast<std::size_t>(vertices[j])]) <= tolerance) {
           problems.push_back("surface " + std::to_string(surface) + ": vertices " + std::to_string(vertices[i]) + " and " +
                              std::to_string(vertices[j]) + " coincide");
         }
@@ -82,7 +83,8 @@ std::vector<std::string> t_junctions(const Scene& scene, const PatchMesh& mesh, 
     std::vector<std::pair<glm::dvec3, glm::dvec3>> boundary;
     for (const auto& [edge, count] : face_edges) {
       if (count == 1) {
-        boundary.emplace_back(scene.positions[static_cast<std::size_t>(edge.first)], scene.positions[static_cast<std::size_t>(edge.second)]);
+        boundary.emplace_back(scene.positions[static_cast<std::size_t>(edge.first)],
+                              scene.positions[static_cast<std::size_t>(edge.second)]);
       }
     }
     auto on_boundary = [&](const glm::dvec3& a, const glm::dvec3& b) {
@@ -115,7 +117,8 @@ std::vector<std::string> t_junctions(const Scene& scene, const PatchMesh& mesh, 
     for (const auto& [edge, directed] : uses) {
       const glm::dvec3 a = mesh.positions[static_cast<std::size_t>(edge.first)];
       const glm::dvec3 b = mesh.positions[static_cast<std::size_t>(edge.second)];
-      const std::string name = "surface " + std::to_string(surface) + " edge " + std::to_string(edge.first) + "-" + std::to_string(edge.second);
+      const std::string name = "surface " + std::to_string(surface) + " edge " + std::to_string(edge.first) + "-" +
+                               std::to_string(edge.second);
       if (directed.size() > 2) problems.push_back(name + ": used by " + std::to_string(directed.size()) + " patches");
       if (directed.size() == 2 && directed[0] == directed[1]) problems.push_back(name + ": two patches run it the same way");
       if (directed.size() == 1 && !on_boundary(a, b)) problems.push_back(name + ": used once but not on the surface boundary");
@@ -135,7 +138,9 @@ std::vector<std::string> normals_off(const Scene& scene, const PatchMesh& mesh, 
   for (std::size_t i = 0; i < mesh.patches.size(); ++i) {
     const Patch& p = mesh.patches[i];
     const double c = glm::dot(p.normal, scene.surfaces[static_cast<std::size_t>(p.surface)].normal);
-    if (c < min_cosine) problems.push_back("patch " + std::to_string(i) + " of surface " + std::to_string(p.surface) + ": cosine " + std::to_string(c));
+    if (c < min_cosine)
+      problems.push_back("patch " + std::to_string(i) + " of surface " + std::to_string(p.surface) + ": cosine " +
+                         std::to_string(c));
   }
   return problems;
 }
@@ -145,7 +150,8 @@ void expect_well_formed(const Scene& scene, const PatchMesh& mesh) {
   for (std::size_t s = 0; s < scene.surfaces.size(); ++s) {
     const Surface& surface = scene.surfaces[s];
     if (scene.materials[static_cast<std::size_t>(surface.material)].occluder_only()) continue;
-    EXPECT_NEAR(patch_area(mesh, static_cast<int>(s)), surface.area, 1e-12 * surface.area) << "surface " << s << " '" << surface.name << "'";
+    EXPECT_NEAR(patch_area(mesh, static_cast<int>(s)), surface.area, 1e-12 * surface.area)
+        << "surface " << s << " '" << surface.name << "'";
   }
   const auto duplicates = duplicate_vertices(mesh, tolerance);
   EXPECT_TRUE(duplicates.empty()) << join(duplicates);

@@ -56,7 +56,8 @@ TEST(Mesher, DefaultPatchSizeIsASixteenthOfTheExtent) {
 
 TEST(Mesher, RectangleCountFollowsPatchSize) {
   const Scene scene = polygons_scene({{{0, 0, 0}, {3, 0, 0}, {3, 2, 0}, {0, 2, 0}}});
-  for (const auto& [size, count] : std::vector<std::pair<double, std::size_t>>{{1.0, 6}, {0.5, 24}, {0.25, 96}, {0.7, 15}, {5.0, 1}}) {
+  for (const auto& [size, count] :
+       std::vector<std::pair<double, std::size_t>>{{1.0, 6}, {0.5, 24}, {0.25, 96}, {0.7, 15}, {5.0, 1}}) {
     const PatchMesh mesh = mesh_scene(scene, {size});
     EXPECT_EQ(mesh.patches.size(), count) << size;
     for (const Patch& p : mesh.patches) {
@@ -115,11 +116,13 @@ TEST(Mesher, TwoTrianglesOfAQuadPairIntoAGrid) {
 
 TEST(Mesher, VerticesAreNotSharedBetweenSurfaces) {
   // Two squares meeting at a right angle along x: one edge in space, two sets of vertices.
-  const Scene scene = polygons_scene({{{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}}, {{0, 0, 0}, {0, 0, 1}, {1, 0, 1}, {1, 0, 0}}});
+  const Scene scene = polygons_scene(
+      {{{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}}, {{0, 0, 0}, {0, 0, 1}, {1, 0, 1}, {1, 0, 0}}});
   const PatchMesh mesh = mesh_scene(scene, {0.5});
   EXPECT_EQ(mesh.positions.size(), 18u);
   for (const Patch& p : mesh.patches) {
-    for (int k = 0; k < p.vertex_count; ++k) EXPECT_EQ(mesh.vertex_surface[static_cast<std::size_t>(p.vertices[static_cast<std::size_t>(k)])], p.surface);
+    for (int k = 0; k < p.vertex_count; ++k)
+      EXPECT_EQ(mesh.vertex_surface[static_cast<std::size_t>(p.vertices[static_cast<std::size_t>(k)])], p.surface);
   }
 }
 

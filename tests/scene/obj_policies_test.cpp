@@ -56,9 +56,7 @@ TEST(ObjRefusals, InfiniteCoordinate) {
   EXPECT_EQ(refusal(write_obj("v 0 0 0\nv 1 0 0\nv 0 -inf 0\nf 1 2 3\n").obj).line(), 3);
 }
 
-TEST(ObjRefusals, MissingCoordinate) {
-  EXPECT_EQ(refusal(write_obj("v 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n").obj).line(), 1);
-}
+TEST(ObjRefusals, MissingCoordinate) { EXPECT_EQ(refusal(write_obj("v 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n").obj).line(), 1); }
 
 TEST(ObjRefusals, IndexOutOfRange) {
   const SceneError e = refusal(write_obj("v 0 0 0\nv 1 0 0\nv 0 1 0\n\nf 1 2 4\n").obj);

@@ -29,7 +29,7 @@ TEST(Polygon, SimpleAndConvex) {
   const std::vector<glm::dvec2> square{{0, 0}, {1, 0}, {1, 1}, {0, 1}};
   EXPECT_TRUE(is_simple(square));
   EXPECT_TRUE(is_strictly_convex(square));
-  EXPECT_FALSE(is_simple({{0, 0}, {1, 1}, {1, 0}, {0, 1}}));                  // bow tie
+  EXPECT_FALSE(is_simple({{0, 0}, {1, 1}, {1, 0}, {0, 1}}));                   // bow tie
   EXPECT_FALSE(is_strictly_convex({{0, 0}, {1, 0}, {2, 0}, {2, 1}, {0, 1}}));  // a collinear corner
   EXPECT_FALSE(is_strictly_convex({{0, 0}, {2, 0}, {1, 0.5}, {2, 2}, {0, 2}}));
 }
@@ -42,7 +42,8 @@ TEST(Polygon, TriangulationUsesEveryVertexAndKeepsTheArea) {
   double area = 0.0;
   std::vector<int> used(l.size(), 0);
   for (const auto& t : triangles) {
-    area += signed_area({l[static_cast<std::size_t>(t[0])], l[static_cast<std::size_t>(t[1])], l[static_cast<std::size_t>(t[2])]});
+    area += signed_area(
+        {l[static_cast<std::size_t>(t[0])], l[static_cast<std::size_t>(t[1])], l[static_cast<std::size_t>(t[2])]});
     for (int v : t) ++used[static_cast<std::size_t>(v)];
   }
   EXPECT_DOUBLE_EQ(area, 3.0);

@@ -27,7 +27,8 @@ TEST(QuadGrid, PiecesPerEdgeRoundUpButNotForExactMultiples) {
 
 TEST(QuadGrid, RectangleBecomesCeilTimesCeilQuads) {
   const std::vector<glm::dvec3> corners{{0, 0, 0}, {3, 0, 0}, {3, 2, 0}, {0, 2, 0}};
-  for (const auto& [size, count] : std::vector<std::pair<double, std::size_t>>{{1.0, 6}, {0.5, 24}, {0.7, 15}, {2.5, 2}, {10.0, 1}}) {
+  for (const auto& [size, count] :
+       std::vector<std::pair<double, std::size_t>>{{1.0, 6}, {0.5, 24}, {0.7, 15}, {2.5, 2}, {10.0, 1}}) {
     const QuadGrid g = grid_quads(corners, {{0, 1, 2, 3}}, size);
     EXPECT_EQ(g.quads.size(), count) << size;
     EXPECT_NEAR(total_area(g), 6.0, 1e-12);

@@ -27,8 +27,9 @@ Created created;
 
 std::filesystem::path fresh_temp_dir() {
   const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-  const std::string name = std::string("radbake-scene-") + (info ? info->test_suite_name() + std::string("-") + info->name() : "x") +
-                           "-" + std::to_string(::getpid()) + "-" + std::to_string(created.dirs.size());
+  const std::string name = std::string("radbake-scene-") +
+                           (info ? info->test_suite_name() + std::string("-") + info->name() : "x") + "-" +
+                           std::to_string(::getpid()) + "-" + std::to_string(created.dirs.size());
   const std::filesystem::path dir = std::filesystem::temp_directory_path() / name;
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);

@@ -35,7 +35,8 @@ std::string listing(const std::vector<Diagnostic>& all);
 // values read from a file to 1e-15 relative.
 inline ::testing::AssertionResult near_rgb(const glm::dvec3& actual, const glm::dvec3& expected) {
   auto close = [](double a, double e) { return std::abs(a - e) <= 1e-15 * std::max(1.0, std::abs(e)); };
-  if (close(actual.x, expected.x) && close(actual.y, expected.y) && close(actual.z, expected.z)) return ::testing::AssertionSuccess();
+  if (close(actual.x, expected.x) && close(actual.y, expected.y) && close(actual.z, expected.z))
+    return ::testing::AssertionSuccess();
   return ::testing::AssertionFailure() << "(" << actual.x << ", " << actual.y << ", " << actual.z << ") is not (" << expected.x
                                        << ", " << expected.y << ", " << expected.z << ")";
 }

@@ -40,7 +40,8 @@ RadiosityProblem sphere(int n) {
     area.push_back(1.0 + 0.25 * (i % 7));
     for (double r : {0.5, 0.6, 0.7}) rho.push_back(r);
   }
-  for (int c = 0; c < kChannels; ++c) emission[static_cast<std::size_t>(c)] = 4.0, emission[static_cast<std::size_t>(n / 2 * kChannels + c)] = 1.0;
+  for (int c = 0; c < kChannels; ++c)
+    emission[static_cast<std::size_t>(c)] = 4.0, emission[static_cast<std::size_t>(n / 2 * kChannels + c)] = 1.0;
   return sphere_enclosure(area, kChannels, rho, emission);
 }
 
@@ -91,9 +92,8 @@ void expect_capacity_scene_solves(const std::string& name, TargetLink& link, std
   worst_error_over_bound(on_target.radiosity, exact, bound.per_value);
   const double top = *std::max_element(exact.begin(), exact.end());
   print_figures({name, max_relative_error(on_target.radiosity, exact),
-                 *std::max_element(bound.per_value.begin(), bound.per_value.end()) / top, &on_target,
-                 q.energy_error_fraction, std::to_string(n) + " RGB patches, " +
-                     std::to_string(fw::session_arena_bytes(mode, n, kChannels)) + " of " +
+                 *std::max_element(bound.per_value.begin(), bound.per_value.end()) / top, &on_target, q.energy_error_fraction,
+                 std::to_string(n) + " RGB patches, " + std::to_string(fw::session_arena_bytes(mode, n, kChannels)) + " of " +
                      std::to_string(link.target().arena_bytes) + " bytes"});
 }
 

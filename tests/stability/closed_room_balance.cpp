@@ -40,8 +40,9 @@ MissingEnergy missing_energy(const ClosedRoomBalance& b, double exact_power, dou
   const double denominator = b.rho * b.emitted;
   m.implied_unshot_fraction = ((1 - b.rho) * (exact_power - b.power) - b.residue) / denominator;
   const double summation = (1 - b.rho) * b.sum_rounding * (exact_power + b.power) + b.sum_rounding * b.emitted;
-  m.bound = (b.update_rounding + b.rho * b.column_spread * (exact_power + b.shot_power) +
-             (1 - b.rho) * exact_power_error + summation) / denominator;
+  m.bound = (b.update_rounding + b.rho * b.column_spread * (exact_power + b.shot_power) + (1 - b.rho) * exact_power_error +
+             summation) /
+            denominator;
   return m;
 }
 

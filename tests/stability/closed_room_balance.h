@@ -23,15 +23,15 @@
 namespace radbake::stability {
 
 struct ClosedRoomBalance {
-  double rho = 0;             // ρ^q
-  double power = 0;           // P = Σ A B, fixed point
-  double emitted = 0;         // U_0
-  double unshot = 0;          // U_f
-  double residue = 0;         // R
-  double shot_power = 0;      // X = P − U_f
-  double column_spread = 0;   // ε = max_i |c_i − 1|, from the quantised columns
-  double update_rounding = 0; // bound on |H|
-  double sum_rounding = 0;    // relative rounding of a sum of n powers in double, 4 n 2^-52
+  double rho = 0;              // ρ^q
+  double power = 0;            // P = Σ A B, fixed point
+  double emitted = 0;          // U_0
+  double unshot = 0;           // U_f
+  double residue = 0;          // R
+  double shot_power = 0;       // X = P − U_f
+  double column_spread = 0;    // ε = max_i |c_i − 1|, from the quantised columns
+  double update_rounding = 0;  // bound on |H|
+  double sum_rounding = 0;     // relative rounding of a sum of n powers in double, 4 n 2^-52
   // |(1 − ρ) P − (U_0 − ρ U_f − R)| and the bound H + ρ ε X it must stay under.
   double identity_gap = 0;
   double identity_bound = 0;

@@ -76,8 +76,8 @@ ColumnFacts column_facts(const RadiosityProblem& p, const QuantisedScene& q) {
     }
     const double a = q.area[static_cast<std::size_t>(i)];
     facts.energy_error_allowed = std::max(facts.energy_error_allowed, area_max * lsb / a);
-    facts.energy_error_allowed_by_bits =
-        std::max(facts.energy_error_allowed_by_bits, 2 * area_max * largest / ((std::ldexp(1.0, q.form_factor_bits) - 0.5) * a));
+    facts.energy_error_allowed_by_bits = std::max(facts.energy_error_allowed_by_bits,
+                                                  2 * area_max * largest / ((std::ldexp(1.0, q.form_factor_bits) - 0.5) * a));
     facts.closure = std::max(facts.closure, std::abs(carried / a - 1.0));
   }
   return facts;
@@ -89,7 +89,7 @@ void expect_bits_bound_holds(int bits) {
   const QuantisedScene q = quantise(p, {bits, 30});
   const ColumnFacts facts = column_facts(p, q);
   EXPECT_LE(facts.energy_error_allowed, facts.energy_error_allowed_by_bits) << name;  // the shift rule
-  EXPECT_LE(q.max_column_energy_error, facts.energy_error_allowed) << name;          // the rounding rule
+  EXPECT_LE(q.max_column_energy_error, facts.energy_error_allowed) << name;           // the rounding rule
   // Closed up to the area units' rounding: A^q_j / A^q_i is off A_j / A_i by ½ unit of each, so
   // Σ_j A^q_j F_ji / A^q_i = Σ_j F_ij (1 + α_j) / (1 + α_i) with |α| ≤ ½ / min A^q.
   const double area_min = *std::min_element(q.area.begin(), q.area.end());
@@ -115,7 +115,8 @@ void expect_bits_bound_holds(int bits) {
 
   const double top = *std::max_element(reference().radiosity.begin(), reference().radiosity.end());
   char note[200];
-  std::snprintf(note, sizeof note, "%.1f%% of nonzero factors below 1 LSB, %llu zeroed (%.3g of the energy), max column energy error %.3g",
+  std::snprintf(note, sizeof note,
+                "%.1f%% of nonzero factors below 1 LSB, %llu zeroed (%.3g of the energy), max column energy error %.3g",
                 100.0 * static_cast<double>(facts.below_one_lsb) / static_cast<double>(facts.nonzero),
                 static_cast<unsigned long long>(q.zeroed_form_factors), q.zeroed_energy_fraction, q.max_column_energy_error);
   print_figures({name, max_relative_error(f.radiosity, reference().radiosity),

@@ -88,7 +88,7 @@ void expect_dim_emitter_resolved(const std::string& name, double bright, double 
 
   const Solved lit = solved(room(bright, 0.0), quantise(room(bright, 0.0)), name + ", bright only");
   ASSERT_EQ(lit.scene.radiosity_scale, scale);  // the same LSB, so the solves can be subtracted
-  QuantisedScene q_dim = q_both;  // the dim emitter alone, at the scene's scale
+  QuantisedScene q_dim = q_both;                // the dim emitter alone, at the scene's scale
   for (std::size_t k = 0; k < q_dim.emission.size(); ++k)
     if (k != kDim) q_dim.emission[k] = 0;
   const Solved alone = solved(room(0.0, dim), q_dim, name + ", dim alone");
@@ -148,7 +148,8 @@ TEST(EmissionRange, AnEmitterBelowHalfAnLsbRoundsToZeroAndTheBoundCoversWhatItLo
   EXPECT_GE(s.bound.quantisation, dim);
   for (std::size_t k = 0; k < s.bound.per_value.size(); ++k)
     EXPECT_NEAR(s.fixed.radiosity[k], s.reference.radiosity[k], s.bound.per_value[k] + slack) << k;
-  print_figures({"emitter below ½ LSB", std::abs(s.fixed.radiosity[kDim] - s.reference.radiosity[kDim]) / s.reference.radiosity[kDim],
+  print_figures({"emitter below ½ LSB",
+                 std::abs(s.fixed.radiosity[kDim] - s.reference.radiosity[kDim]) / s.reference.radiosity[kDim],
                  (s.bound.per_value[kDim] + slack) / s.reference.radiosity[kDim], &s.fixed, q.energy_error_fraction,
                  "dim emission rounds to 0 LSB; reported as zeroed_emitters"});
 }

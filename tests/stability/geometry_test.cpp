@@ -35,8 +35,8 @@ double gamma_of(const QuantisedScene& q) {
 }
 
 // Solve, check against `exact` (analytic) or the reference solution, print the figures.
-void expect_within_bound(const std::string& name, const RadiosityProblem& p, const std::vector<double>& exact,
-                         double exact_error, const std::string& note) {
+void expect_within_bound(const std::string& name, const RadiosityProblem& p, const std::vector<double>& exact, double exact_error,
+                         const std::string& note) {
   const QuantisedScene q = quantise(p);
   const FixedSolveResult f = solve(q);
   expect_sane(q, f, name);
@@ -46,8 +46,8 @@ void expect_within_bound(const std::string& name, const RadiosityProblem& p, con
   for (double& b : per_value) b += exact_error * (1 + 2 / (1 - gamma_of(q)));  // reference_solution.h
   worst_error_over_bound(f.radiosity, exact, per_value);
   const double top = *std::max_element(exact.begin(), exact.end());
-  print_figures({name, max_relative_error(f.radiosity, exact), *std::max_element(per_value.begin(), per_value.end()) / top,
-                 &f, q.energy_error_fraction, note});
+  print_figures({name, max_relative_error(f.radiosity, exact), *std::max_element(per_value.begin(), per_value.end()) / top, &f,
+                 q.energy_error_fraction, note});
 }
 
 void expect_within_bound(const std::string& name, const RadiosityProblem& p, const std::string& note) {
@@ -62,7 +62,7 @@ TEST(GeometryExtremes, PatchAreasSpanningAMillionInsideASphere) {
   std::vector<double> area;
   for (int k = 0; k < n; ++k) area.push_back(std::pow(10.0, 6.0 * k / (n - 1)));
   std::vector<double> emission(n, 0.0);
-  emission[0] = 1.0;      // the smallest patch emits (a power of 10^-6 of the largest's share)
+  emission[0] = 1.0;  // the smallest patch emits (a power of 10^-6 of the largest's share)
   emission[n / 2] = 1.0;
   const RadiosityProblem p = sphere_enclosure(area, 1, std::vector<double>(n, 0.8), emission);
   const QuantisedScene q = quantise(p);

@@ -44,8 +44,15 @@ std::array<double, 3> lowest_corner(const AxisRectangle& r) {
 
 PairKey pair_key(const AxisRectangle& a, const AxisRectangle& b) {
   const auto pa = lowest_corner(a), pb = lowest_corner(b);
-  return {static_cast<double>(a.normal_axis * 2 + (a.facing > 0)), static_cast<double>(b.normal_axis * 2 + (b.facing > 0)),
-          a.u.length(), a.v.length(), b.u.length(), b.v.length(), pb[0] - pa[0], pb[1] - pa[1], pb[2] - pa[2]};
+  return {static_cast<double>(a.normal_axis * 2 + (a.facing > 0)),
+          static_cast<double>(b.normal_axis * 2 + (b.facing > 0)),
+          a.u.length(),
+          a.v.length(),
+          b.u.length(),
+          b.v.length(),
+          pb[0] - pa[0],
+          pb[1] - pa[1],
+          pb[2] - pa[2]};
 }
 
 struct PairKeyHash {
@@ -81,8 +88,7 @@ std::vector<AxisRectangle> cube_cells(int cells) {
   return patches;
 }
 
-RadiosityProblem rectangle_problem(const std::vector<AxisRectangle>& patches, double reflectance,
-                                   std::vector<double> emission) {
+RadiosityProblem rectangle_problem(const std::vector<AxisRectangle>& patches, double reflectance, std::vector<double> emission) {
   const int n = static_cast<int>(patches.size());
   RadiosityProblem p;
   p.patch_count = n;

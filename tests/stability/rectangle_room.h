@@ -36,8 +36,7 @@ inline std::size_t cube_cell(int cells, int face, int a, int b) {
 // One channel: F_ij = G_ij / A_i with G_ij = A_i F_ij = A_j F_ji computed once per unordered
 // pair (reciprocal to the last bit), F_ii = 0; uniform reflectance, emission per patch. Pairs in
 // the same relative position (the same translation of both) are computed once.
-RadiosityProblem rectangle_problem(const std::vector<AxisRectangle>& patches, double reflectance,
-                                   std::vector<double> emission);
+RadiosityProblem rectangle_problem(const std::vector<AxisRectangle>& patches, double reflectance, std::vector<double> emission);
 
 // max_i |Σ_j F_ij − 1|: how closed the room is (0 up to rounding for a closed one).
 double closure_error(const RadiosityProblem& problem);

@@ -24,7 +24,8 @@ ReferenceSolution reference_solution(const RadiosityProblem& p) {
       const std::size_t k = static_cast<std::size_t>(i) * channels + c;
       r.gamma = std::max(r.gamma, p.rho(i, c) * row);
       long double gathered = 0;
-      for (int j = 0; j < n; ++j) gathered += static_cast<long double>(p.F(i, j)) * r.radiosity[static_cast<std::size_t>(j) * channels + c];
+      for (int j = 0; j < n; ++j)
+        gathered += static_cast<long double>(p.F(i, j)) * r.radiosity[static_cast<std::size_t>(j) * channels + c];
       const long double rest = p.E(i, c) + p.rho(i, c) * gathered - r.radiosity[k];
       residual = std::max(residual, static_cast<double>(std::fabs(rest)));
       e_max = std::max(e_max, p.E(i, c));

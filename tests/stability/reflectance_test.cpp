@@ -43,8 +43,7 @@ FixedSolveResult solve(const QuantisedScene& q, double tolerance, std::uint32_t 
 }
 
 // Every value within the derived bound; the energy identity; the figures.
-void expect_within_bound(const std::string& name, const RadiosityProblem& p, const QuantisedScene& q,
-                         const FixedSolveResult& f) {
+void expect_within_bound(const std::string& name, const RadiosityProblem& p, const QuantisedScene& q, const FixedSolveResult& f) {
   expect_sane(q, f, name);
   const ReferenceSolution reference = reference_solution(p);
   const testing::ErrorBound bound = testing::fixed_error_bound(p, q, f, reference.radiosity);

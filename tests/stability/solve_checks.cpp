@@ -33,8 +33,7 @@ double max_relative_error(const std::vector<double>& a, const std::vector<double
   return diff / top;
 }
 
-double worst_error_over_bound(const std::vector<double>& a, const std::vector<double>& b,
-                              const std::vector<double>& bound) {
+double worst_error_over_bound(const std::vector<double>& a, const std::vector<double>& b, const std::vector<double>& bound) {
   double worst = 0;
   for (std::size_t k = 0; k < a.size(); ++k) {
     const double ratio = std::abs(a[k] - b[k]) / bound[k];

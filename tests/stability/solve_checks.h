@@ -19,8 +19,7 @@ void expect_sane(const QuantisedScene& scene, const FixedSolveResult& solve, con
 double max_relative_error(const std::vector<double>& a, const std::vector<double>& b);
 
 // Every value within its bound; the worst ratio |a − b| / bound (≤ 1 when the test passes).
-double worst_error_over_bound(const std::vector<double>& a, const std::vector<double>& b,
-                              const std::vector<double>& bound);
+double worst_error_over_bound(const std::vector<double>& a, const std::vector<double>& b, const std::vector<double>& bound);
 
 struct CaseFigures {
   std::string name;

@@ -30,9 +30,9 @@ class FaultyTransport : public Transport {
 
  private:
   struct Direction {
-    std::vector<std::uint8_t> partial;          // bytes of a frame not yet delimited
-    std::vector<std::uint8_t> held;             // a delayed frame, sent after the next one
-    std::deque<std::uint8_t> ready;             // damaged output waiting to be delivered
+    std::vector<std::uint8_t> partial;  // bytes of a frame not yet delimited
+    std::vector<std::uint8_t> held;     // a delayed frame, sent after the next one
+    std::deque<std::uint8_t> ready;     // damaged output waiting to be delivered
   };
   void pass(Direction& d, std::span<const std::uint8_t> bytes);
   void damage(Direction& d, std::vector<std::uint8_t> frame);

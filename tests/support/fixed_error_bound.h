@@ -38,7 +38,7 @@ struct ErrorBound {
 };
 
 // exact: B* of the original problem (analytic or direct). fixed must have recorded its shooters.
-ErrorBound fixed_error_bound(const RadiosityProblem& problem, const QuantisedScene& scene,
-                             const FixedSolveResult& fixed, const std::vector<double>& exact);
+ErrorBound fixed_error_bound(const RadiosityProblem& problem, const QuantisedScene& scene, const FixedSolveResult& fixed,
+                             const std::vector<double>& exact);
 
 }  // namespace radbake::testing

@@ -20,12 +20,12 @@ inline bool test_tools_required() {
 }  // namespace radbake::testing
 
 // Skips (or, under scripts/test, fails) the current test with `why` when `why` is not empty.
-#define RADBAKE_SKIP_FOR_MISSING_TOOL(why_expression)                                                        \
-  do {                                                                                                       \
-    const std::string radbake_why_ = (why_expression);                                                       \
-    if (radbake_why_.empty()) break;                                                                         \
-    if (::radbake::testing::test_tools_required())                                                           \
-      GTEST_FAIL() << radbake_why_ << " (RADBAKE_REQUIRE_TEST_TOOLS is set, as scripts/test sets it after "   \
-                   << "scripts/setup: every tool a test needs must be there)";                               \
-    GTEST_SKIP() << radbake_why_;                                                                            \
+#define RADBAKE_SKIP_FOR_MISSING_TOOL(why_expression)                                                       \
+  do {                                                                                                      \
+    const std::string radbake_why_ = (why_expression);                                                      \
+    if (radbake_why_.empty()) break;                                                                        \
+    if (::radbake::testing::test_tools_required())                                                          \
+      GTEST_FAIL() << radbake_why_ << " (RADBAKE_REQUIRE_TEST_TOOLS is set, as scripts/test sets it after " \
+                   << "scripts/setup: every tool a test needs must be there)";                              \
+    GTEST_SKIP() << radbake_why_;                                                                           \
   } while (0)

@@ -70,8 +70,8 @@ class FakeSysfs : public testing::Test {
 
   // `levels` directories between the tty's device link and the USB device (1 for cdc-acm's
   // interface, 2 for usb-serial's port under the interface).
-  void add_usb_tty(const std::string& name, const std::string& usb_dir, const std::string& vid,
-                   const std::string& pid, const std::string& serial, int levels) {
+  void add_usb_tty(const std::string& name, const std::string& usb_dir, const std::string& vid, const std::string& pid,
+                   const std::string& serial, int levels) {
     const fs::path device = root_ / "sys/devices/pci0000:00/usb1" / usb_dir;
     fs::path leaf = device / (usb_dir + ":1.0");
     if (levels == 2) leaf /= "ttyUSB0";

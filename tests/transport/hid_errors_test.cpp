@@ -28,15 +28,13 @@ TEST(HidErrors, ReadAndWriteFailuresAfterUnplugAreGone) {
     EXPECT_EQ(hid_failure_kind(op, EPIPE, "", true), Kind::gone);
     EXPECT_EQ(hid_failure_kind(op, 0, "", false), Kind::gone);
     // hidapi's hidraw backend, on a poll() hangup, with errno left at whatever it was.
-    EXPECT_EQ(hid_failure_kind(op, 0, "hid_read_timeout: unexpected poll error (device disconnected)", true),
-              Kind::gone);
+    EXPECT_EQ(hid_failure_kind(op, 0, "hid_read_timeout: unexpected poll error (device disconnected)", true), Kind::gone);
     EXPECT_EQ(hid_failure_kind(op, EINVAL, "Invalid argument", true), Kind::io);
   }
 }
 
 TEST(HidErrors, MessagesNameTargetPathAndFix) {
-  const TransportError denied =
-      hid_failure(HidOperation::open, EACCES, "Failed to open", true, "hid:1209:0002", "/dev/hidraw3");
+  const TransportError denied = hid_failure(HidOperation::open, EACCES, "Failed to open", true, "hid:1209:0002", "/dev/hidraw3");
   EXPECT_EQ(denied.kind(), Kind::permission);
   const std::string message = denied.what();
   EXPECT_NE(message.find("hid:1209:0002: open /dev/hidraw3"), std::string::npos) << message;

@@ -35,8 +35,7 @@ TEST(PosixErrors, OpenLinkMapsVanishingToGone) {
 }
 
 TEST(PosixErrors, MessagesCarryTargetOperationAndHint) {
-  const TransportError denied =
-      errno_error(EACCES, LinkPhase::opening, "serial:/dev/ttyACM0", "open", "join the dialout group");
+  const TransportError denied = errno_error(EACCES, LinkPhase::opening, "serial:/dev/ttyACM0", "open", "join the dialout group");
   EXPECT_EQ(denied.kind(), Kind::permission);
   const std::string message = denied.what();
   EXPECT_NE(message.find("serial:/dev/ttyACM0: open: Permission denied"), std::string::npos) << message;
@@ -48,9 +47,8 @@ TEST(PosixErrors, MessagesCarryTargetOperationAndHint) {
 TEST(Loopback, HostNames) {
   for (const char* host : {"localhost", "LOCALHOST", "::1", "[::1]", "127.0.0.1", "127.255.255.254"})
     EXPECT_TRUE(is_loopback_host(host)) << host;
-  for (const char* host : {"", "0.0.0.0", "128.0.0.1", "10.0.0.1", "192.168.0.1", "::", "::2",
-                           "127.1", "0x7f.0.0.1", "localhost.example.com", "127.0.0.1.nip.io",
-                           "::ffff:10.0.0.1"})
+  for (const char* host : {"", "0.0.0.0", "128.0.0.1", "10.0.0.1", "192.168.0.1", "::", "::2", "127.1", "0x7f.0.0.1",
+                           "localhost.example.com", "127.0.0.1.nip.io", "::ffff:10.0.0.1"})
     EXPECT_FALSE(is_loopback_host(host)) << host;
 }
 

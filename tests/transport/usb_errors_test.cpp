@@ -14,9 +14,9 @@ TEST(UsbErrors, MapsEveryLibusbCode) {
   EXPECT_EQ(usb_error_kind(LIBUSB_ERROR_NO_DEVICE), Kind::gone);
   EXPECT_EQ(usb_error_kind(LIBUSB_ERROR_ACCESS), Kind::permission);
   EXPECT_EQ(usb_error_kind(LIBUSB_ERROR_NOT_FOUND), Kind::not_found);
-  for (int code : {LIBUSB_ERROR_IO, LIBUSB_ERROR_INVALID_PARAM, LIBUSB_ERROR_BUSY, LIBUSB_ERROR_TIMEOUT,
-                   LIBUSB_ERROR_OVERFLOW, LIBUSB_ERROR_PIPE, LIBUSB_ERROR_INTERRUPTED,
-                   LIBUSB_ERROR_NO_MEM, LIBUSB_ERROR_NOT_SUPPORTED, LIBUSB_ERROR_OTHER}) {
+  for (int code :
+       {LIBUSB_ERROR_IO, LIBUSB_ERROR_INVALID_PARAM, LIBUSB_ERROR_BUSY, LIBUSB_ERROR_TIMEOUT, LIBUSB_ERROR_OVERFLOW,
+        LIBUSB_ERROR_PIPE, LIBUSB_ERROR_INTERRUPTED, LIBUSB_ERROR_NO_MEM, LIBUSB_ERROR_NOT_SUPPORTED, LIBUSB_ERROR_OTHER}) {
     EXPECT_EQ(usb_error_kind(code), Kind::io) << libusb_error_name(code);
   }
   EXPECT_EQ(usb_error_kind(-1234), Kind::io);  // a code from a newer libusb

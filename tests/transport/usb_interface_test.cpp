@@ -19,8 +19,7 @@ class FakeConfig {
     std::uint8_t type;
     std::uint16_t max_packet;
   };
-  void add_setting(std::uint8_t number, std::uint8_t alt, std::uint8_t interface_class,
-                   const std::vector<Endpoint>& endpoints) {
+  void add_setting(std::uint8_t number, std::uint8_t alt, std::uint8_t interface_class, const std::vector<Endpoint>& endpoints) {
     auto& storage = endpoint_storage_.emplace_back();
     for (const auto& e : endpoints) {
       libusb_endpoint_descriptor d{};

@@ -15,8 +15,8 @@ namespace {
 
 using Bytes = std::vector<std::uint8_t>;
 
-const Bytes kDevice = {0x12, 0x01, 0x00, 0x02, 0x00, 0x00, 0x00, 0x40, 0x09, 0x12,
-                       0x02, 0x00, 0x10, 0x00, 0x01, 0x02, 0x03, 0x01};
+const Bytes kDevice = {0x12, 0x01, 0x00, 0x02, 0x00, 0x00, 0x00, 0x40, 0x09,
+                       0x12, 0x02, 0x00, 0x10, 0x00, 0x01, 0x02, 0x03, 0x01};
 
 const Bytes kConfiguration = {
     0x09, 0x02, 0x40, 0x00, 0x02, 0x01, 0x00, 0x80, 0x32,  // 64 bytes, 2 interfaces, bus powered, 100 mA
@@ -113,7 +113,8 @@ TEST_F(Enumeration, EndsAShortAnswerOnAPacketBoundaryWithAZeroLengthPacket) {
 
 TEST_F(Enumeration, TruncatesEveryDescriptorToWLength) {
   EXPECT_EQ(accepted(get_descriptor(descriptor::device, 0, 8)), Bytes(kDevice.begin(), kDevice.begin() + 8));
-  EXPECT_EQ(accepted(get_descriptor(descriptor::configuration, 0, 40)), Bytes(kConfiguration.begin(), kConfiguration.begin() + 40));
+  EXPECT_EQ(accepted(get_descriptor(descriptor::configuration, 0, 40)),
+            Bytes(kConfiguration.begin(), kConfiguration.begin() + 40));
   EXPECT_EQ(accepted(get_descriptor(descriptor::string, 3, 2)), (Bytes{34, 0x03}));
   EXPECT_EQ(accepted(get_descriptor(descriptor::device, 0, 0xFFFF)), kDevice);
 }

@@ -101,8 +101,7 @@ ControlResult FakeController::control(const std::array<std::uint8_t, 8>& setup, 
   return finish_control(setup, out_data);
 }
 
-ControlResult FakeController::finish_control(const std::array<std::uint8_t, 8>& setup,
-                                             std::span<const std::uint8_t> out_data) {
+ControlResult FakeController::finish_control(const std::array<std::uint8_t, 8>& setup, std::span<const std::uint8_t> out_data) {
   ControlResult r;
   const bool device_to_host = (setup[0] & 0x80) != 0;
   const std::size_t length = setup[6] | std::size_t{setup[7]} << 8;

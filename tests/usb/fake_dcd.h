@@ -22,7 +22,7 @@ struct InPacket {
 };
 
 struct ControlResult {
-  bool stalled = false;  // in any stage
+  bool stalled = false;            // in any stage
   std::vector<std::uint8_t> data;  // the IN data stage
   bool ended_by_zlp = false;       // the data stage's last packet was zero-length
   std::string problem;             // a protocol violation by the device, empty if none
@@ -47,8 +47,8 @@ class FakeController {
   bool connected = false;
   int init_calls = 0;
   std::uint8_t device_address = 0;  // as dcd_set_address last set it
-  int refused_xfers = 0;  // dcd_edpt_xfer calls on a closed or busy endpoint
-  void reset_controller();  // dcd_init's work: everything closed, EP0 open, address 0
+  int refused_xfers = 0;            // dcd_edpt_xfer calls on a closed or busy endpoint
+  void reset_controller();          // dcd_init's work: everything closed, EP0 open, address 0
 
   // The host's side.
   void bus_reset();

@@ -17,8 +17,7 @@ inline std::vector<std::uint8_t> hello_frame(std::uint16_t sequence) {
   protocol::encode_hello(protocol::kProtocolVersion, payload, sizeof payload);
   std::uint8_t scratch[sizeof payload + protocol::kFrameOverhead];
   std::vector<std::uint8_t> wire(protocol::frame_wire_bytes(sizeof payload));
-  const protocol::FrameHeader h{static_cast<std::uint8_t>(protocol::MessageType::hello), 0, sequence, 0,
-                                sizeof payload};
+  const protocol::FrameHeader h{static_cast<std::uint8_t>(protocol::MessageType::hello), 0, sequence, 0, sizeof payload};
   wire.resize(protocol::encode_frame(h, payload, scratch, sizeof scratch, wire.data(), wire.size()));
   return wire;
 }

@@ -27,17 +27,14 @@ struct SessionOverUsb {
   explicit SessionOverUsb(bool over_hid) : hid(over_hid) {
     const SessionIdentity id{"usbtest", 0, 1, 0, 0xB11D, hid ? protocol::LinkKind::usb_hid : protocol::LinkKind::usb_bulk,
                              kSessionId};
-    session_init(session, id, {arena, sizeof arena, receive, scratch, answer, kSessionPayload},
-                 {this, &SessionOverUsb::send});
+    session_init(session, id, {arena, sizeof arena, receive, scratch, answer, kSessionPayload}, {this, &SessionOverUsb::send});
   }
   SessionOverUsb(const SessionOverUsb&) = delete;
   SessionOverUsb& operator=(const SessionOverUsb&) = delete;
 
   static void send(void* self, const std::uint8_t* bytes, std::size_t n) {
-    if (static_cast<SessionOverUsb*>(self)->hid)
-      hid_write(bytes, n);
-    else
-      vendor_write(bytes, n);
+    if (static_cast<SessionOverUsb*>(self)->hid) hid_write(bytes, n);
+    else vendor_write(bytes, n);
   }
   // Everything the interface's receive queue holds, to the session.
   void pump() {

@@ -15,8 +15,7 @@ std::array<std::uint8_t, 8> endpoint_status(std::uint16_t ep) {
   return fake::setup_packet(kInEndpoint, request::get_status, 0, ep, 2);
 }
 std::array<std::uint8_t, 8> halt(std::uint8_t ep, bool set) {
-  return fake::setup_packet(kOutEndpoint, set ? request::set_feature : request::clear_feature, feature::endpoint_halt,
-                            ep, 0);
+  return fake::setup_packet(kOutEndpoint, set ? request::set_feature : request::clear_feature, feature::endpoint_halt, ep, 0);
 }
 
 TEST_F(StandardRequests, GetStatusOfDeviceInterfaceAndEndpoint) {
@@ -91,29 +90,29 @@ TEST_F(StandardRequests, SetConfigurationZeroClosesTheEndpointsAndABusResetForge
 TEST_F(StandardRequests, MalformedRequestsAreStalledAndChangeNothing) {
   configure();
   const std::array<std::uint8_t, 8> bad[] = {
-      fake::setup_packet(kOutDevice, request::set_address, 200, 0, 0),          // address above 127
-      fake::setup_packet(kOutDevice, request::set_address, 9, 0, 0x100),        // wLength on a no-data request
-      fake::setup_packet(kOutDevice, request::set_configuration, 2, 0, 0),      // no configuration 2
-      fake::setup_packet(kOutDevice, request::set_configuration, 0x101, 0, 0),  // high byte set
-      get_descriptor(descriptor::string, 4, 255),                              // no string 4
-      get_descriptor(descriptor::string, 0xEE, 255),                           // nor 0xEE (Microsoft OS)
-      get_descriptor(descriptor::configuration, 1, 9),                         // one configuration only
-      get_descriptor(descriptor::device, 1, 18),                               // one device descriptor
-      get_descriptor(0x99, 0, 255),                                            // an unknown type
-      fake::setup_packet(kOutDevice, request::get_descriptor, 0x0100, 0, 0),   // OUT direction
-      fake::setup_packet(kInInterface, request::get_descriptor, 0x2200, 0, 25),  // no report descriptor on 0
+      fake::setup_packet(kOutDevice, request::set_address, 200, 0, 0),                // address above 127
+      fake::setup_packet(kOutDevice, request::set_address, 9, 0, 0x100),              // wLength on a no-data request
+      fake::setup_packet(kOutDevice, request::set_configuration, 2, 0, 0),            // no configuration 2
+      fake::setup_packet(kOutDevice, request::set_configuration, 0x101, 0, 0),        // high byte set
+      get_descriptor(descriptor::string, 4, 255),                                     // no string 4
+      get_descriptor(descriptor::string, 0xEE, 255),                                  // nor 0xEE (Microsoft OS)
+      get_descriptor(descriptor::configuration, 1, 9),                                // one configuration only
+      get_descriptor(descriptor::device, 1, 18),                                      // one device descriptor
+      get_descriptor(0x99, 0, 255),                                                   // an unknown type
+      fake::setup_packet(kOutDevice, request::get_descriptor, 0x0100, 0, 0),          // OUT direction
+      fake::setup_packet(kInInterface, request::get_descriptor, 0x2200, 0, 25),       // no report descriptor on 0
       fake::setup_packet(kInInterface, request::get_descriptor, 0x2200, 0x0101, 25),  // interface 257
-      fake::setup_packet(kInInterface, request::get_status, 0, 2, 2),          // no interface 2
-      endpoint_status(0x03),                                                   // no endpoint 3
-      endpoint_status(0x0181),                                                 // high byte set
+      fake::setup_packet(kInInterface, request::get_status, 0, 2, 2),                 // no interface 2
+      endpoint_status(0x03),                                                          // no endpoint 3
+      endpoint_status(0x0181),                                                        // high byte set
       halt(0x05, true),
-      fake::setup_packet(kOutEndpoint, request::set_feature, 7, 0x81, 0),      // no feature 7
+      fake::setup_packet(kOutEndpoint, request::set_feature, 7, 0x81, 0),  // no feature 7
       fake::setup_packet(kOutDevice, request::set_feature, feature::device_remote_wakeup, 0, 0),
       fake::setup_packet(kOutDevice, request::set_feature, feature::test_mode, 0x0100, 0),
       fake::setup_packet(kOutDevice, request::set_descriptor, 0x0100, 0, 18),
-      fake::setup_packet(kInVendorDevice, 0x42, 0, 0, 0xFFFF),                 // a vendor request
-      fake::setup_packet(0x60, 0x01, 0, 0, 0),                                 // reserved type
-      fake::setup_packet(0x83, request::get_status, 0, 0, 2),                  // recipient "other"
+      fake::setup_packet(kInVendorDevice, 0x42, 0, 0, 0xFFFF),                         // a vendor request
+      fake::setup_packet(0x60, 0x01, 0, 0, 0),                                         // reserved type
+      fake::setup_packet(0x83, request::get_status, 0, 0, 2),                          // recipient "other"
       fake::setup_packet(kOutClassInterface, request::hid_set_report, 0x0200, 1, 64),  // SET_REPORT: not here
       fake::setup_packet(kOutClassInterface, request::hid_set_idle, 0, 0, 0),          // HID request to interface 0
       fake::setup_packet(kOutClassInterface, request::hid_set_protocol, 0, 1, 0),      // no boot protocol

@@ -18,14 +18,12 @@ inline constexpr std::uint8_t kUniqueId[] = {0xE6, 0x61, 0x64, 0x08, 0x43, 0x2A,
 inline const UsbIdentity kIdentity{"radbake emulator", bcd_release(0, 1, 0), kUniqueId, sizeof kUniqueId};
 
 // bmRequestType values: direction, type, recipient.
-inline constexpr std::uint8_t kInDevice = 0x80, kOutDevice = 0x00, kInInterface = 0x81, kOutInterface = 0x01,
-                              kInEndpoint = 0x82, kOutEndpoint = 0x02, kInClassInterface = 0xA1,
-                              kOutClassInterface = 0x21, kInVendorDevice = 0xC0;
+inline constexpr std::uint8_t kInDevice = 0x80, kOutDevice = 0x00, kInInterface = 0x81, kOutInterface = 0x01, kInEndpoint = 0x82,
+                              kOutEndpoint = 0x02, kInClassInterface = 0xA1, kOutClassInterface = 0x21, kInVendorDevice = 0xC0;
 
 inline std::array<std::uint8_t, 8> get_descriptor(std::uint8_t type, std::uint8_t index, std::uint16_t length,
                                                   std::uint16_t language = 0) {
-  return fake::setup_packet(kInDevice, request::get_descriptor, static_cast<std::uint16_t>(type << 8 | index),
-                            language, length);
+  return fake::setup_packet(kInDevice, request::get_descriptor, static_cast<std::uint16_t>(type << 8 | index), language, length);
 }
 
 // A fresh stack on a fresh controller, reset by the host.

@@ -91,8 +91,8 @@ int run(const std::string& spec, const std::string& action, const std::vector<st
         if (rc < 0) throw usb_error(rc, name, "SET_FEATURE(ENDPOINT_HALT) on endpoint " + std::to_string(endpoint));
       }
       unsigned char status[2] = {};
-      const int rc = libusb_control_transfer(handle, kToEndpointIn, LIBUSB_REQUEST_GET_STATUS, 0, endpoint, status,
-                                             sizeof status, kTimeoutMs);
+      const int rc = libusb_control_transfer(handle, kToEndpointIn, LIBUSB_REQUEST_GET_STATUS, 0, endpoint, status, sizeof status,
+                                             kTimeoutMs);
       if (rc != static_cast<int>(sizeof status))
         throw usb_error(rc < 0 ? rc : LIBUSB_ERROR_IO, name, "GET_STATUS of endpoint " + std::to_string(endpoint));
       std::printf("endpoint 0x%02x halted %d\n", endpoint, status[0] & 1);

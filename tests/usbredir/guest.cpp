@@ -44,33 +44,28 @@ Guest::Guest(int fd) : parser_(usbredirparser_create()), fd_(fd) {
   p->configuration_status_func = [](void* priv, std::uint64_t id, usb_redir_configuration_status_header* h) {
     self(priv).configurations[id] = *h;
   };
-  p->interrupt_receiving_status_func = [](void* priv, std::uint64_t id,
-                                          usb_redir_interrupt_receiving_status_header* h) {
+  p->interrupt_receiving_status_func = [](void* priv, std::uint64_t id, usb_redir_interrupt_receiving_status_header* h) {
     self(priv).receiving[id] = *h;
   };
-  p->control_packet_func = [](void* priv, std::uint64_t id, usb_redir_control_packet_header* h, std::uint8_t* data,
-                              int length) {
+  p->control_packet_func = [](void* priv, std::uint64_t id, usb_redir_control_packet_header* h, std::uint8_t* data, int length) {
     Guest& g = self(priv);
     g.controls[id] = {h->status, take(g.parser_, data, length)};
   };
-  p->bulk_packet_func = [](void* priv, std::uint64_t id, usb_redir_bulk_packet_header* h, std::uint8_t* data,
-                           int length) {
+  p->bulk_packet_func = [](void* priv, std::uint64_t id, usb_redir_bulk_packet_header* h, std::uint8_t* data, int length) {
     Guest& g = self(priv);
     g.answers[id] = {h->endpoint, h->status, h->length | std::uint32_t{h->length_high} << 16, take(g.parser_, data, length)};
   };
-  p->interrupt_packet_func = [](void* priv, std::uint64_t id, usb_redir_interrupt_packet_header* h,
-                                std::uint8_t* data, int length) {
+  p->interrupt_packet_func = [](void* priv, std::uint64_t id, usb_redir_interrupt_packet_header* h, std::uint8_t* data,
+                                int length) {
     Guest& g = self(priv);
     DataAnswer a{h->endpoint, h->status, h->length, take(g.parser_, data, length)};
-    if ((h->endpoint & 0x80) != 0)
-      g.interrupt_in.push_back(std::move(a));
-    else
-      g.answers[id] = std::move(a);
+    if ((h->endpoint & 0x80) != 0) g.interrupt_in.push_back(std::move(a));
+    else g.answers[id] = std::move(a);
   };
   // QEMU's capabilities, less bulk receiving and filters (which the device does not offer).
   std::uint32_t caps[USB_REDIR_CAPS_SIZE] = {};
-  for (int cap : {usb_redir_cap_connect_device_version, usb_redir_cap_ep_info_max_packet_size,
-                  usb_redir_cap_64bits_ids, usb_redir_cap_32bits_bulk_length})
+  for (int cap : {usb_redir_cap_connect_device_version, usb_redir_cap_ep_info_max_packet_size, usb_redir_cap_64bits_ids,
+                  usb_redir_cap_32bits_bulk_length})
     usbredirparser_caps_set_cap(caps, cap);
   char version[] = "radbake usbredir test guest";
   usbredirparser_init(p, version, caps, USB_REDIR_CAPS_SIZE, 0);
@@ -84,8 +79,8 @@ void Guest::exchange() {
   usbredirparser_do_read(parser_);
 }
 
-std::uint64_t Guest::control(std::uint8_t request_type, std::uint8_t request, std::uint16_t value,
-                             std::uint16_t index, std::uint16_t length, std::span<const std::uint8_t> out) {
+std::uint64_t Guest::control(std::uint8_t request_type, std::uint8_t request, std::uint16_t value, std::uint16_t index,
+                             std::uint16_t length, std::span<const std::uint8_t> out) {
   usb_redir_control_packet_header h{};
   h.endpoint = request_type & 0x80;
   h.requesttype = request_type;

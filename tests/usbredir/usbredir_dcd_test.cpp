@@ -89,8 +89,7 @@ class UsbredirDevice : public ::testing::Test {
            guest->interrupt_in.size() + (guest->connect ? 1 : 0);
   }
 
-  ControlAnswer control(std::uint8_t type, std::uint8_t request, std::uint16_t value, std::uint16_t index,
-                        std::uint16_t length) {
+  ControlAnswer control(std::uint8_t type, std::uint8_t request, std::uint16_t value, std::uint16_t index, std::uint16_t length) {
     const std::uint64_t id = guest->control(type, request, value, index, length);
     settle();
     EXPECT_EQ(guest->controls.count(id), 1u) << "no answer to request " << int{request};
@@ -275,16 +274,15 @@ TEST_F(UsbredirDevice, HelloReportsTheInterfaceTheRequestCameOn) {
   };
   const auto over_hid = [&](std::uint16_t sequence) {
     const std::size_t before = guest->interrupt_in.size();
-    for (const HidReport& report : split_into_reports(hello_frame(sequence)))
-      guest->interrupt_out(usb::config::kHidOut, report);
+    for (const HidReport& report : split_into_reports(hello_frame(sequence))) guest->interrupt_out(usb::config::kHidOut, report);
     settle(20);
     JoinedStream joined;
     for (std::size_t k = before; k < guest->interrupt_in.size(); ++k) append_report(joined, guest->interrupt_in[k].data);
     return hello_replies(joined.bytes, sequence);
   };
-  for (const auto& [hid, expected] : {std::pair{false, protocol::LinkKind::usb_bulk},
-                                      std::pair{true, protocol::LinkKind::usb_hid},
-                                      std::pair{false, protocol::LinkKind::usb_bulk}}) {
+  for (const auto& [hid, expected] :
+       {std::pair{false, protocol::LinkKind::usb_bulk}, std::pair{true, protocol::LinkKind::usb_hid},
+        std::pair{false, protocol::LinkKind::usb_bulk}}) {
     const auto replies = hid ? over_hid(1) : over_bulk(1);
     ASSERT_EQ(replies.size(), 1u) << (hid ? "over hid" : "over bulk");
     EXPECT_EQ(replies[0].link, expected) << (hid ? "over hid" : "over bulk");

@@ -9,9 +9,7 @@ namespace radbake::formfactor::exact {
 namespace {
 
 // The rectangle's extent along a coordinate axis other than its normal.
-howell::Interval extent_along(const AxisRectangle& r, int axis) {
-  return axis == (r.normal_axis + 1) % 3 ? r.u : r.v;
-}
+howell::Interval extent_along(const AxisRectangle& r, int axis) { return axis == (r.normal_axis + 1) % 3 ? r.u : r.v; }
 
 // An extent measured from a plane toward the side that plane faces, clipped to that side: the
 // distances from the common axis in the perpendicular formula, which must be ≥ 0.

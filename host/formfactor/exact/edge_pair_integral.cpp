@@ -67,8 +67,8 @@ double line_primitive(double u, double h) {
 // The inner integral over q for the point P(s), as a function of s: a(s) is the position of the
 // point's projection along q, h(s) its distance from q's line.
 struct InnerIntegral {
-  double a0, a1;       // a(s) = a0 + s a1
-  glm::dvec3 c0, c1;   // (P(s) − Q0) × e_q = c0 + s c1, so h(s) = |c0 + s c1|
+  double a0, a1;      // a(s) = a0 + s a1
+  glm::dvec3 c0, c1;  // (P(s) − Q0) × e_q = c0 + s c1, so h(s) = |c0 + s c1|
   double lq;
 
   double operator()(double s) const {
@@ -95,8 +95,8 @@ double gauss_legendre_piece(const InnerIntegral& g, const GaussLegendreRule& rul
 
 double general_pair(const Edge& p, const Edge& q, double dot, const ContourQuadrature& quadrature) {
   const glm::dvec3 w = p.start - q.start;
-  const InnerIntegral g{glm::dot(w, q.direction), dot, glm::cross(w, q.direction),
-                        glm::cross(p.direction, q.direction), q.length};
+  const InnerIntegral g{glm::dot(w, q.direction), dot, glm::cross(w, q.direction), glm::cross(p.direction, q.direction),
+                        q.length};
 
   // Where the integrand over s is not analytic, in the upper half of the complex s plane: P(s) at
   // complex distance zero from either endpoint of q (ln r² and atan), and h(s)² = 0 (h's branch point,
@@ -142,12 +142,9 @@ double general_pair(const Edge& p, const Edge& q, double dot, const ContourQuadr
     // Split at the singularity's real part when it is well inside, else grade toward the nearer end.
     const double c = where.real();
     double split;
-    if (c > piece.s0 + grade * length && c < piece.s1 - grade * length)
-      split = c;
-    else if (c - piece.s0 < piece.s1 - c)
-      split = piece.s0 + grade * length;
-    else
-      split = piece.s1 - grade * length;
+    if (c > piece.s0 + grade * length && c < piece.s1 - grade * length) split = c;
+    else if (c - piece.s0 < piece.s1 - c) split = piece.s0 + grade * length;
+    else split = piece.s1 - grade * length;
     stack[top++] = {piece.s0, split};
     stack[top++] = {split, piece.s1};
     ++pieces;

@@ -25,8 +25,7 @@ PlaneSide plane_side(std::span<const glm::dvec3> polygon, const Plane& plane, do
   return behind ? PlaneSide::straddles : PlaneSide::in_front;
 }
 
-void clip_to_front(std::span<const glm::dvec3> polygon, const Plane& plane, double tolerance,
-                   std::vector<glm::dvec3>& out) {
+void clip_to_front(std::span<const glm::dvec3> polygon, const Plane& plane, double tolerance, std::vector<glm::dvec3>& out) {
   out.clear();
   const std::size_t n = polygon.size();
   for (std::size_t k = 0; k < n; ++k) {

@@ -52,8 +52,7 @@ double perpendicular_rectangles_shared_edge(double l, double w, double h) {
   const Real W2 = W * W, H2 = H * H, S = W2 + H2;
   const Real a = W * std::atan(1 / W) + H * std::atan(1 / H) - std::sqrt(S) * std::atan(1 / std::sqrt(S));
   // The logarithm of the product, taken term by term so no power overflows.
-  const Real log_product = std::log((1 + W2) * (1 + H2) / (1 + S)) +
-                           W2 * std::log(W2 * (1 + S) / ((1 + W2) * S)) +
+  const Real log_product = std::log((1 + W2) * (1 + H2) / (1 + S)) + W2 * std::log(W2 * (1 + S) / ((1 + W2) * S)) +
                            H2 * std::log(H2 * (1 + S) / ((1 + H2) * S));
   return static_cast<double>((a + log_product / 4) / (kPi * W));
 }

@@ -39,18 +39,14 @@ double contour_sum(const glm::dvec3& point, const glm::dvec3& normal, std::span<
 double point_to_polygon(const glm::dvec3& point, const glm::dvec3& normal, const PreparedPolygon& polygon,
                         std::vector<glm::dvec3>& scratch) {
   if (polygon.vertices().size() < 3 || polygon.area() == 0.0) return 0.0;
-  const double tolerance =
-      kRelativeTolerance * std::max(polygon.radius(), glm::length(point - polygon.centre()));
+  const double tolerance = kRelativeTolerance * std::max(polygon.radius(), glm::length(point - polygon.centre()));
   if (polygon.plane().signed_distance(point) <= tolerance) return 0.0;
 
   const Plane tangent{normal, glm::dot(normal, point)};
   switch (plane_side(polygon.vertices(), tangent, tolerance)) {
-    case PlaneSide::behind_or_on:
-      return 0.0;
-    case PlaneSide::in_front:
-      return contour_sum(point, normal, polygon.vertices());
-    case PlaneSide::straddles:
-      break;
+    case PlaneSide::behind_or_on: return 0.0;
+    case PlaneSide::in_front: return contour_sum(point, normal, polygon.vertices());
+    case PlaneSide::straddles: break;
   }
   clip_to_front(polygon.vertices(), tangent, tolerance, scratch);
   return scratch.empty() ? 0.0 : contour_sum(point, normal, scratch);

@@ -11,8 +11,7 @@ double Plane::signed_distance(const glm::dvec3& x) const { return glm::dot(norma
 glm::dvec3 newell_normal(std::span<const glm::dvec3> polygon) {
   // Edge vectors from the first vertex keep the cross products small for polygons far from the origin.
   glm::dvec3 sum(0.0);
-  for (std::size_t k = 1; k + 1 < polygon.size(); ++k)
-    sum += glm::cross(polygon[k] - polygon[0], polygon[k + 1] - polygon[0]);
+  for (std::size_t k = 1; k + 1 < polygon.size(); ++k) sum += glm::cross(polygon[k] - polygon[0], polygon[k + 1] - polygon[0]);
   return sum;
 }
 

@@ -50,8 +50,7 @@ class FrameEdges {
 };
 
 // The unclipped contour sum for two polygons each wholly in front of the other.
-double contour_sum(const PreparedPolygon& i, const PreparedPolygon& j, double scale,
-                   const ContourQuadrature& quadrature) {
+double contour_sum(const PreparedPolygon& i, const PreparedPolygon& j, double scale, const ContourQuadrature& quadrature) {
   // Work in a frame centred on i and scaled so that the pair's size (or distance) is 1: ln r² then
   // stays near 0 for the distant edge pairs that cancel most, and the result scales back by ℓ² (the
   // ln ℓ² the scaling adds to every term cancels exactly over two closed contours, Σ_p L_p e_p = 0).
@@ -67,16 +66,15 @@ double contour_sum(const PreparedPolygon& i, const PreparedPolygon& j, double sc
 
 }  // namespace
 
-double area_form_factor(const PreparedPolygon& i_in, const PreparedPolygon& j_in,
-                        const ContourQuadrature& quadrature) {
+double area_form_factor(const PreparedPolygon& i_in, const PreparedPolygon& j_in, const ContourQuadrature& quadrature) {
   if (i_in.vertices().size() < 3 || j_in.vertices().size() < 3)
     throw std::invalid_argument("a polygon needs at least three vertices");
   if (quadrature.order < 1 || quadrature.order > kMaxGaussLegendreOrder || !(quadrature.min_ellipse > 1.0))
     throw std::invalid_argument("contour quadrature needs an order of 1.." + std::to_string(kMaxGaussLegendreOrder) +
                                 " and min_ellipse > 1");
   // One canonical order for the pair, so that (i, j) and (j, i) run identical arithmetic.
-  const bool swap = std::lexicographical_compare(j_in.vertices().begin(), j_in.vertices().end(),
-                                                 i_in.vertices().begin(), i_in.vertices().end(), vertex_less);
+  const bool swap = std::lexicographical_compare(j_in.vertices().begin(), j_in.vertices().end(), i_in.vertices().begin(),
+                                                 i_in.vertices().end(), vertex_less);
   const PreparedPolygon& i = swap ? j_in : i_in;
   const PreparedPolygon& j = swap ? i_in : j_in;
   if (i.area() == 0.0 || j.area() == 0.0) return 0.0;
@@ -88,8 +86,7 @@ double area_form_factor(const PreparedPolygon& i_in, const PreparedPolygon& j_in
   if (side_i == PlaneSide::behind_or_on) return 0.0;
   const PlaneSide side_j = plane_side(j.vertices(), i.plane(), tolerance);
   if (side_j == PlaneSide::behind_or_on) return 0.0;
-  if (side_i == PlaneSide::in_front && side_j == PlaneSide::in_front)
-    return std::max(0.0, contour_sum(i, j, scale, quadrature));
+  if (side_i == PlaneSide::in_front && side_j == PlaneSide::in_front) return std::max(0.0, contour_sum(i, j, scale, quadrature));
 
   // Rare: at least one straddles the other's plane. Clip against the original planes (the product
   // of the cosines is positive exactly on the product of the two front parts), then integrate.
@@ -106,8 +103,7 @@ double area_form_factor(const PreparedPolygon& i_in, const PreparedPolygon& j_in
   return std::max(0.0, contour_sum(front_i, front_j, pair_scale(front_i, front_j), quadrature));
 }
 
-double area_form_factor(std::span<const glm::dvec3> i, std::span<const glm::dvec3> j,
-                        const ContourQuadrature& quadrature) {
+double area_form_factor(std::span<const glm::dvec3> i, std::span<const glm::dvec3> j, const ContourQuadrature& quadrature) {
   if (i.size() < 3 || j.size() < 3) throw std::invalid_argument("a polygon needs at least three vertices");
   return area_form_factor(PreparedPolygon(i), PreparedPolygon(j), quadrature);
 }

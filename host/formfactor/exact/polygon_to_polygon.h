@@ -29,8 +29,7 @@ namespace radbake::formfactor::exact {
 // 0 for coplanar polygons, polygons that see each other's backs, and ones wholly behind each other.
 // Never negative (a rounding residue below 0 is returned as 0). std::invalid_argument for fewer than
 // three vertices or a quadrature outside its ranges (order 1 … 64, min_ellipse > 1).
-double area_form_factor(std::span<const glm::dvec3> i, std::span<const glm::dvec3> j,
-                        const ContourQuadrature& quadrature = {});
+double area_form_factor(std::span<const glm::dvec3> i, std::span<const glm::dvec3> j, const ContourQuadrature& quadrature = {});
 
 // The same for polygons prepared once: the form for building a matrix (on the Cornell shell it ran
 // 2.7 times as fast as preparing both polygons on every call).

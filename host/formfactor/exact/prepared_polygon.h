@@ -33,9 +33,7 @@ class PreparedPolygon {
   double area() const { return area_; }
 
  private:
-  const glm::dvec3* vertex_data() const {
-    return size_ > kInlineVertices ? heap_vertices_.data() : inline_vertices_.data();
-  }
+  const glm::dvec3* vertex_data() const { return size_ > kInlineVertices ? heap_vertices_.data() : inline_vertices_.data(); }
   const Edge* edge_data() const { return size_ > kInlineVertices ? heap_edges_.data() : inline_edges_.data(); }
 
   std::size_t size_ = 0;

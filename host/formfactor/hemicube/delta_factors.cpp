@@ -17,9 +17,8 @@ namespace {
 // The exact factor from the cube's centre (normal +n, the local z axis) to the pixel
 // [x0, x1] × [y0, y1] of `face` at depth 1.
 double pixel_factor(Face face, double x0, double x1, double y0, double y1) {
-  std::array<glm::dvec3, 4> corners = {
-      from_face(face, {x0, y0, 1.0}), from_face(face, {x1, y0, 1.0}),
-      from_face(face, {x1, y1, 1.0}), from_face(face, {x0, y1, 1.0})};
+  std::array<glm::dvec3, 4> corners = {from_face(face, {x0, y0, 1.0}), from_face(face, {x1, y0, 1.0}),
+                                       from_face(face, {x1, y1, 1.0}), from_face(face, {x0, y1, 1.0})};
   // The kernel wants the polygon counter-clockwise seen from the side it faces, which must be the
   // centre's side: flip the order if its normal points away from the origin.
   const glm::dvec3 centre = 0.25 * (corners[0] + corners[1] + corners[2] + corners[3]);
@@ -47,8 +46,7 @@ DeltaFactors make_delta_factors(int resolution) {
       const double x0 = -1.0 + col * h, y0 = -1.0 + row * h;
       const double f = pixel_factor(Face::top, x0, x0 + h, y0, y0 + h);
       const int mr = resolution - 1 - row, mc = resolution - 1 - col;
-      for (const auto& [r, c] : {std::pair{row, col}, {col, row}, {mr, col}, {col, mr}, {row, mc}, {mc, row},
-                                 {mr, mc}, {mc, mr}})
+      for (const auto& [r, c] : {std::pair{row, col}, {col, row}, {mr, col}, {col, mr}, {row, mc}, {mc, row}, {mr, mc}, {mc, mr}})
         top(r, c) = f;
     }
   for (int row = 0; row < half; ++row)

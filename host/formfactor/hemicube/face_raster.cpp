@@ -46,8 +46,7 @@ void FaceBuffer::clear() {
   std::fill(items_.begin(), items_.end(), kNoPatch);
 }
 
-void FaceBuffer::draw(std::span<const glm::dvec3> polygon, const glm::dvec3& normal, double offset,
-                      std::int32_t id) {
+void FaceBuffer::draw(std::span<const glm::dvec3> polygon, const glm::dvec3& normal, double offset, std::int32_t id) {
   if (polygon.size() < 3) return;
   projected_.clear();
   double y_lo = std::numeric_limits<double>::infinity(), y_hi = -y_lo;

@@ -19,11 +19,9 @@
 
 namespace radbake::formfactor {
 
-FormFactorMatrix hemicube_form_factors(const FormFactorScene& scene, const HemicubeOptions& options,
-                                       HemicubeStats* stats) {
+FormFactorMatrix hemicube_form_factors(const FormFactorScene& scene, const HemicubeOptions& options, HemicubeStats* stats) {
   if (options.resolution < 2 || options.resolution % 2 != 0)
-    throw std::invalid_argument("hemicube resolution must be even and at least 2, not " +
-                                std::to_string(options.resolution));
+    throw std::invalid_argument("hemicube resolution must be even and at least 2, not " + std::to_string(options.resolution));
   if (options.threads < 0) throw std::invalid_argument("hemicube threads must be 0 (all) or more");
   const auto start = std::chrono::steady_clock::now();
 

@@ -23,10 +23,8 @@ HemicubeRenderer::HemicubeRenderer(const FormFactorScene& scene, const DeltaFact
       deltas_(deltas),
       near_(kRelativeNear * scale),
       plane_tolerance_(kRelativePlaneTolerance * scale),
-      faces_{FaceBuffer(deltas.resolution, deltas.resolution, -1.0),
-             FaceBuffer(deltas.resolution, deltas.resolution / 2, 0.0),
-             FaceBuffer(deltas.resolution, deltas.resolution / 2, 0.0),
-             FaceBuffer(deltas.resolution, deltas.resolution / 2, 0.0),
+      faces_{FaceBuffer(deltas.resolution, deltas.resolution, -1.0), FaceBuffer(deltas.resolution, deltas.resolution / 2, 0.0),
+             FaceBuffer(deltas.resolution, deltas.resolution / 2, 0.0), FaceBuffer(deltas.resolution, deltas.resolution / 2, 0.0),
              FaceBuffer(deltas.resolution, deltas.resolution / 2, 0.0)} {}
 
 void HemicubeRenderer::draw_polygon(const Frame& frame, const PatchPolygon& polygon, std::int32_t id_if_front) {

@@ -162,8 +162,8 @@ std::uint32_t BlockerIndex::build(std::uint32_t first, std::uint32_t count) {
   return index;
 }
 
-bool BlockerIndex::may_block(std::span<const glm::dvec3> pi, const exact::Plane& plane_i, int i,
-                             std::span<const glm::dvec3> pj, const exact::Plane& plane_j, int j) const {
+bool BlockerIndex::may_block(std::span<const glm::dvec3> pi, const exact::Plane& plane_i, int i, std::span<const glm::dvec3> pj,
+                             const exact::Plane& plane_j, int j) const {
   if (nodes_.empty()) return false;
   const double tol = tolerance_;
   glm::dvec3 lo(pi[0]), hi(pi[0]);
@@ -184,9 +184,7 @@ bool BlockerIndex::may_block(std::span<const glm::dvec3> pi, const exact::Plane&
     const glm::dvec3 centre = 0.5 * (b.lo + b.hi), half = 0.5 * (b.hi - b.lo);
     return p.signed_distance(centre) + glm::dot(glm::abs(p.normal), half) > tol;
   };
-  auto enters = [&](const Box& b) {
-    return enters_pair_box(b) && reaches_in_front(b, plane_i) && reaches_in_front(b, plane_j);
-  };
+  auto enters = [&](const Box& b) { return enters_pair_box(b) && reaches_in_front(b, plane_i) && reaches_in_front(b, plane_j); };
   auto vertex_in_front = [&](const Triangle& t, const exact::Plane& p) {
     return p.signed_distance(t.a) > tol || p.signed_distance(t.b) > tol || p.signed_distance(t.c) > tol;
   };

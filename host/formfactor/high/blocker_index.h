@@ -42,8 +42,8 @@ class BlockerIndex {
 
   // True when some triangle not of patch i or patch j passes every test above for the polygons
   // `pi` and `pj` (the patches i and j, vertices as in the scene) with planes `plane_i`, `plane_j`.
-  bool may_block(std::span<const glm::dvec3> pi, const exact::Plane& plane_i, int i,
-                 std::span<const glm::dvec3> pj, const exact::Plane& plane_j, int j) const;
+  bool may_block(std::span<const glm::dvec3> pi, const exact::Plane& plane_i, int i, std::span<const glm::dvec3> pj,
+                 const exact::Plane& plane_j, int j) const;
 
   std::size_t triangle_count() const { return triangles_.size(); }
 

@@ -33,10 +33,10 @@ struct HighOptions {
 };
 
 struct HighStats {
-  double seconds = 0.0;                 // wall time, the Embree and blocker builds included
-  std::uint64_t pairs = 0;              // unordered pairs i < j
-  std::uint64_t pairs_exchanging = 0;   // of which the unoccluded factor is > 0
-  std::uint64_t pairs_traced = 0;       // of which the blocker test sent to rays
+  double seconds = 0.0;                // wall time, the Embree and blocker builds included
+  std::uint64_t pairs = 0;             // unordered pairs i < j
+  std::uint64_t pairs_exchanging = 0;  // of which the unoccluded factor is > 0
+  std::uint64_t pairs_traced = 0;      // of which the blocker test sent to rays
   std::uint64_t rays = 0;
   double pairs_per_second() const { return seconds > 0.0 ? static_cast<double>(pairs) / seconds : 0.0; }
   double rays_per_second() const { return seconds > 0.0 ? static_cast<double>(rays) / seconds : 0.0; }
@@ -45,7 +45,6 @@ struct HighStats {
 // Dense F, reciprocal to the last bit (F_ij = a/A_i, F_ji = a/A_j from one a). Throws
 // std::invalid_argument for samples_per_pair not a positive perfect square, negative threads or a
 // quadrature outside its ranges, std::runtime_error when Embree fails.
-FormFactorMatrix high_form_factors(const FormFactorScene& scene, const HighOptions& options = {},
-                                   HighStats* stats = nullptr);
+FormFactorMatrix high_form_factors(const FormFactorScene& scene, const HighOptions& options = {}, HighStats* stats = nullptr);
 
 }  // namespace radbake::formfactor

@@ -82,12 +82,12 @@ void trace(RTCScene scene, PairContext& pair, std::span<const glm::dvec3> from, 
 
 }  // namespace
 
-OcclusionScene::OcclusionScene(const FormFactorScene& scene, double scale, int build_threads)
-    : lift_(kRelativeLift * scale) {
+OcclusionScene::OcclusionScene(const FormFactorScene& scene, double scale, int build_threads) : lift_(kRelativeLift * scale) {
   const std::string config = build_threads > 0 ? "threads=" + std::to_string(build_threads) : "";
   device_.reset(rtcNewDevice(config.c_str()));
-  if (!device_) throw std::runtime_error("Embree: cannot create a device (error " +
-                                         std::to_string(static_cast<int>(rtcGetDeviceError(nullptr))) + ")");
+  if (!device_)
+    throw std::runtime_error("Embree: cannot create a device (error " +
+                             std::to_string(static_cast<int>(rtcGetDeviceError(nullptr))) + ")");
   rtcSetDeviceErrorFunction(device_.get(), record_error, &error_);
 
   std::vector<float> vertices;
@@ -109,17 +109,16 @@ OcclusionScene::OcclusionScene(const FormFactorScene& scene, double scale, int b
 
   scene_.reset(rtcNewScene(device_.get()));
   if (!scene_) throw std::runtime_error("Embree: cannot create a scene: " + error_);
-  rtcSetSceneFlags(scene_.get(),
-                   static_cast<RTCSceneFlags>(RTC_SCENE_FLAG_ROBUST | RTC_SCENE_FLAG_CONTEXT_FILTER_FUNCTION));
+  rtcSetSceneFlags(scene_.get(), static_cast<RTCSceneFlags>(RTC_SCENE_FLAG_ROBUST | RTC_SCENE_FLAG_CONTEXT_FILTER_FUNCTION));
   // Built once and traced n²/2 × N times: the slower, better (SAH) build pays for itself.
   rtcSetSceneBuildQuality(scene_.get(), RTC_BUILD_QUALITY_HIGH);
   if (!owner_.empty()) {
     RTCGeometry geometry = rtcNewGeometry(device_.get(), RTC_GEOMETRY_TYPE_TRIANGLE);
     // Embree's own buffers, which it pads as its SIMD loads require.
-    auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
-                                                          3 * sizeof(float), vertices.size() / 3));
-    auto* t = static_cast<unsigned*>(rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
-                                                             3 * sizeof(unsigned), indices.size() / 3));
+    auto* v = static_cast<float*>(
+        rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float), vertices.size() / 3));
+    auto* t = static_cast<unsigned*>(
+        rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(unsigned), indices.size() / 3));
     if (v && t) {
       std::copy(vertices.begin(), vertices.end(), v);
       std::copy(indices.begin(), indices.end(), t);
@@ -133,8 +132,8 @@ OcclusionScene::OcclusionScene(const FormFactorScene& scene, double scale, int b
     throw std::runtime_error("Embree: " + (error_.empty() ? std::string("scene build failed") : error_));
 }
 
-void OcclusionScene::blocked(std::span<const glm::dvec3> from, std::span<const glm::dvec3> to, int ignore_a,
-                             int ignore_b, std::span<std::uint8_t> out) const {
+void OcclusionScene::blocked(std::span<const glm::dvec3> from, std::span<const glm::dvec3> to, int ignore_a, int ignore_b,
+                             std::span<std::uint8_t> out) const {
   if (from.empty()) return;
   PairContext pair;
   rtcInitIntersectContext(&pair.context);
@@ -149,12 +148,9 @@ void OcclusionScene::blocked(std::span<const glm::dvec3> from, std::span<const g
                                                                            : glm::dvec3(0.0);
   };
   const glm::dvec3 lift_from = lift(ignore_a), lift_to = lift(ignore_b);
-  if (from.size() <= 4)
-    trace<RTCRay4, 4>(scene_.get(), pair, from, to, lift_from, lift_to, out, rtcOccluded4);
-  else if (from.size() <= 8)
-    trace<RTCRay8, 8>(scene_.get(), pair, from, to, lift_from, lift_to, out, rtcOccluded8);
-  else
-    trace<RTCRay16, 16>(scene_.get(), pair, from, to, lift_from, lift_to, out, rtcOccluded16);
+  if (from.size() <= 4) trace<RTCRay4, 4>(scene_.get(), pair, from, to, lift_from, lift_to, out, rtcOccluded4);
+  else if (from.size() <= 8) trace<RTCRay8, 8>(scene_.get(), pair, from, to, lift_from, lift_to, out, rtcOccluded8);
+  else trace<RTCRay16, 16>(scene_.get(), pair, from, to, lift_from, lift_to, out, rtcOccluded16);
 }
 
 }  // namespace radbake::formfactor::raycast

@@ -59,9 +59,9 @@ class OcclusionScene {
   std::string error_;  // the last message from Embree's error callback
   std::unique_ptr<RTCDeviceTy, ReleaseDevice> device_;
   std::unique_ptr<RTCSceneTy, ReleaseScene> scene_;
-  std::vector<std::int32_t> owner_;    // triangle (primID) → patch id, or −1 for an occluder
-  std::vector<glm::dvec3> normals_;    // patch id → its unit normal, the direction of the lift
-  double lift_;                        // how far each end of a segment is lifted off its patch
+  std::vector<std::int32_t> owner_;  // triangle (primID) → patch id, or −1 for an occluder
+  std::vector<glm::dvec3> normals_;  // patch id → its unit normal, the direction of the lift
+  double lift_;                      // how far each end of a segment is lifted off its patch
 };
 
 }  // namespace radbake::formfactor::raycast

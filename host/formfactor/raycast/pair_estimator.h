@@ -38,8 +38,8 @@ class PairEstimator {
  public:
   // samples: a perfect square. `scale`: the scene's size, for the plane tolerance. All references
   // must outlive the estimator.
-  PairEstimator(std::span<const PreparedPatch> patches, const OcclusionScene& occlusion, int samples,
-                std::uint32_t seed, double scale);
+  PairEstimator(std::span<const PreparedPatch> patches, const OcclusionScene& occlusion, int samples, std::uint32_t seed,
+                double scale);
 
   // F_ij, i < j, for the directed pair i → j (the caller derives F_ji by reciprocity).
   double estimate(int i, int j);

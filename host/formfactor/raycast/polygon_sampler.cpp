@@ -29,8 +29,7 @@ PolygonSampler::PolygonSampler(std::span<const glm::dvec3> polygon) {
   }
   if (total > 0.0)
     for (double& c : cumulative_) c /= total;
-  else
-    fan_.clear();
+  else fan_.clear();
 }
 
 glm::dvec3 PolygonSampler::point(double s, double t) const {

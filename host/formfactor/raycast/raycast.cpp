@@ -19,8 +19,7 @@
 #include "formfactor/row_scheduler.h"
 
 namespace radbake::formfactor {
-FormFactorMatrix raycast_form_factors(const FormFactorScene& scene, const RaycastOptions& options,
-                                      RaycastStats* stats) {
+FormFactorMatrix raycast_form_factors(const FormFactorScene& scene, const RaycastOptions& options, RaycastStats* stats) {
   if (!raycast::is_perfect_square(options.samples_per_pair))
     throw std::invalid_argument("raycast samples_per_pair must be a positive perfect square (k × k strata), not " +
                                 std::to_string(options.samples_per_pair));
@@ -47,8 +46,8 @@ FormFactorMatrix raycast_form_factors(const FormFactorScene& scene, const Raycas
   formfactor::for_each_row(
       n, threads, options.progress,
       [&] {
-        auto estimator = std::make_shared<raycast::PairEstimator>(prepared, occlusion, options.samples_per_pair,
-                                                                  options.seed, scale);
+        auto estimator = std::make_shared<raycast::PairEstimator>(prepared, occlusion, options.samples_per_pair, options.seed,
+                                                                  scale);
         {
           const std::lock_guard lock(estimators_mutex);
           estimators.push_back(estimator);

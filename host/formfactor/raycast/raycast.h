@@ -42,12 +42,12 @@ struct RaycastOptions {
 struct RaycastStats {
   int samples_per_pair = 0;
   int threads = 0;
-  double seconds = 0.0;        // wall time of the whole computation, the BVH build included
-  double build_seconds = 0.0;  // building Embree's scene
-  std::uint64_t pairs = 0;               // unordered pairs i < j: n(n − 1)/2
-  std::uint64_t pairs_facing_away = 0;   // of which zero by the plane test, without rays
-  std::uint64_t pairs_traced = 0;        // of which cast at least one ray
-  std::uint64_t rays = 0;                // shadow rays cast
+  double seconds = 0.0;                 // wall time of the whole computation, the BVH build included
+  double build_seconds = 0.0;           // building Embree's scene
+  std::uint64_t pairs = 0;              // unordered pairs i < j: n(n − 1)/2
+  std::uint64_t pairs_facing_away = 0;  // of which zero by the plane test, without rays
+  std::uint64_t pairs_traced = 0;       // of which cast at least one ray
+  std::uint64_t rays = 0;               // shadow rays cast
   double pairs_per_second() const { return seconds > 0.0 ? static_cast<double>(pairs) / seconds : 0.0; }
   double rays_per_second() const { return seconds > 0.0 ? static_cast<double>(rays) / seconds : 0.0; }
 };

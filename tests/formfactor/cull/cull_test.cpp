@@ -82,8 +82,9 @@ TEST(Cull, AZeroRowCullsAndTheColumnItLosesIsReported) {
   // Not reciprocal, as a hemicube may be: patch 0 gathers nothing but patch 1 sends it 0.25 (a leak
   // into a patch that sees nothing), patch 2 exchanges nothing at all.
   FormFactorScene s;
-  for (int k = 0; k < 3; ++k) s.patches.push_back(formfactor::testing::make_patch(formfactor::testing::parallelogram(
-                                  {2.0 * k, 0, 0}, {1, 0, 0}, {0, 1, 0})));
+  for (int k = 0; k < 3; ++k)
+    s.patches.push_back(
+        formfactor::testing::make_patch(formfactor::testing::parallelogram({2.0 * k, 0, 0}, {1, 0, 0}, {0, 1, 0})));
   s.patches[1].area = 2.0;  // only the flux reads it
   FormFactorMatrix f{3, std::vector<double>(9, 0.0)};
   f(1, 0) = 0.25;
@@ -99,8 +100,7 @@ TEST(Cull, MismatchedSizesAreRefused) {
   const FormFactorScene s = formfactor::testing::parallel_squares(1.0);
   EXPECT_THROW(cull_unseen_patches(s, FormFactorMatrix{3, std::vector<double>(9, 0.0)}), std::invalid_argument);
   const std::vector<int> one_surface{0};
-  EXPECT_THROW(cull_unseen_patches(s, FormFactorMatrix{2, std::vector<double>(4, 0.0)}, one_surface),
-               std::invalid_argument);
+  EXPECT_THROW(cull_unseen_patches(s, FormFactorMatrix{2, std::vector<double>(4, 0.0)}, one_surface), std::invalid_argument);
 }
 
 }  // namespace

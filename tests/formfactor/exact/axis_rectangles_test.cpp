@@ -53,10 +53,8 @@ TEST(AxisRectangles, AWallThroughTheFloorCountsOnlyWhatIsInFrontOfEach) {
   // Wall x = 0 facing +x, y ∈ [−1, 1], z ∈ [0, 1]: half above the floor, half below.
   const AxisRectangle wall{0, 0.0, 1, {-1, 1}, {0, 1}};
   // Only the floor's x > 0 half sees the wall's y > 0 half, which share an edge.
-  EXPECT_NEAR(axis_rectangles_area_form_factor(floor, wall), howell::perpendicular_rectangles_shared_edge(1, 1, 1),
-              1e-15);
-  EXPECT_NEAR(axis_rectangles_area_form_factor(wall, floor), howell::perpendicular_rectangles_shared_edge(1, 1, 1),
-              1e-15);
+  EXPECT_NEAR(axis_rectangles_area_form_factor(floor, wall), howell::perpendicular_rectangles_shared_edge(1, 1, 1), 1e-15);
+  EXPECT_NEAR(axis_rectangles_area_form_factor(wall, floor), howell::perpendicular_rectangles_shared_edge(1, 1, 1), 1e-15);
 }
 
 }  // namespace

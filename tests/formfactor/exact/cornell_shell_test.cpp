@@ -23,8 +23,7 @@ std::vector<AxisRectangle> cube_patches(int cells, bool closed) {
       if (axis == 2 && high && !closed) continue;
       for (int a = 0; a < cells; ++a)
         for (int b = 0; b < cells; ++b)
-          patches.push_back(
-              {axis, high ? 1.0 : 0.0, high ? -1 : 1, {a * step, (a + 1) * step}, {b * step, (b + 1) * step}});
+          patches.push_back({axis, high ? 1.0 : 0.0, high ? -1 : 1, {a * step, (a + 1) * step}, {b * step, (b + 1) * step}});
     }
   return patches;
 }

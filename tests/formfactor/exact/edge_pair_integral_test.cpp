@@ -63,8 +63,7 @@ TEST(EdgePairIntegral, CollinearEdgesAreAdditiveOverPiecesOfEither) {
   // Overlapping, touching and disjoint collinear pieces all go through the closed form.
   const Edge p = make_edge({0, 0, 0}, {2, 0, 0});
   const Edge whole = make_edge({3, 0, 0}, {-1, 0, 0});
-  const Edge parts[] = {make_edge({3, 0, 0}, {2, 0, 0}), make_edge({2, 0, 0}, {0.5, 0, 0}),
-                        make_edge({0.5, 0, 0}, {-1, 0, 0})};
+  const Edge parts[] = {make_edge({3, 0, 0}, {2, 0, 0}), make_edge({2, 0, 0}, {0.5, 0, 0}), make_edge({0.5, 0, 0}, {-1, 0, 0})};
   double sum = 0.0;
   for (const Edge& q : parts) sum += edge_pair_log_integral(p, q);
   EXPECT_NEAR(edge_pair_log_integral(p, whole), sum, 1e-14);

@@ -42,8 +42,7 @@ TEST(Howell, OffsetParallelCornerSumReducesToDirectlyOpposed) {
   for (double c : {0.5, 1.0, 2.0, 10.0})
     EXPECT_NEAR(parallel_rectangles({0, 1}, {0, 1}, {0, 1}, {0, 1}, c), parallel_opposed_rectangles(1, 1, c), 1e-15);
   // Translating both rectangles together changes nothing.
-  EXPECT_NEAR(parallel_rectangles({3, 5}, {-1, 0.5}, {3, 5}, {-1, 0.5}, 0.7), parallel_opposed_rectangles(2, 1.5, 0.7),
-              1e-15);
+  EXPECT_NEAR(parallel_rectangles({3, 5}, {-1, 0.5}, {3, 5}, {-1, 0.5}, 0.7), parallel_opposed_rectangles(2, 1.5, 0.7), 1e-15);
 }
 
 TEST(Howell, OffsetParallelCornerSumIsAdditiveAndReciprocal) {
@@ -57,12 +56,9 @@ TEST(Howell, OffsetParallelCornerSumIsAdditiveAndReciprocal) {
 }
 
 TEST(Howell, PerpendicularCornerSumReducesToASharedEdge) {
-  EXPECT_NEAR(perpendicular_rectangles({0, 1}, {0, 1}, {0, 1}, {0, 1}), perpendicular_rectangles_shared_edge(1, 1, 1),
-              1e-15);
-  EXPECT_NEAR(perpendicular_rectangles({0, 1}, {0, 1}, {0, 2}, {0, 1}), perpendicular_rectangles_shared_edge(1, 1, 2),
-              1e-15);
-  EXPECT_NEAR(perpendicular_rectangles({0, 2}, {0, 1}, {0, 1}, {0, 1}), perpendicular_rectangles_shared_edge(1, 2, 1),
-              1e-15);
+  EXPECT_NEAR(perpendicular_rectangles({0, 1}, {0, 1}, {0, 1}, {0, 1}), perpendicular_rectangles_shared_edge(1, 1, 1), 1e-15);
+  EXPECT_NEAR(perpendicular_rectangles({0, 1}, {0, 1}, {0, 2}, {0, 1}), perpendicular_rectangles_shared_edge(1, 1, 2), 1e-15);
+  EXPECT_NEAR(perpendicular_rectangles({0, 2}, {0, 1}, {0, 1}, {0, 1}), perpendicular_rectangles_shared_edge(1, 2, 1), 1e-15);
 }
 
 TEST(Howell, PerpendicularCornerSumIsAdditiveAndReciprocal) {

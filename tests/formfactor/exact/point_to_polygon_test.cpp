@@ -30,9 +30,7 @@ const glm::dvec3 kDown{0, 0, -1};
 TEST(PointToPolygon, ElementUnderACornerMatchesHowell) {
   for (double c : {0.1, 1.0, 3.0}) {
     const Polygon rect = parallelogram({0, 0, 0}, {2, 0, 0}, {0, 0.5, 0});
-    EXPECT_NEAR(point_to_polygon({0, 0, c}, kDown, rect), howell::element_to_parallel_rectangle_corner(2, 0.5, c),
-                1e-14)
-        << c;
+    EXPECT_NEAR(point_to_polygon({0, 0, c}, kDown, rect), howell::element_to_parallel_rectangle_corner(2, 0.5, c), 1e-14) << c;
   }
 }
 
@@ -91,8 +89,7 @@ TEST(PointToPolygon, ApproachingThePolygonGivesTheFrontSideLimits) {
 
 // ∫_A cos θ_p cos θ_A / (π r²) dA by tensor Gauss–Legendre over a parallelogram (smooth for a point
 // well away from it): an independent check of the contour formula.
-double area_quadrature(const glm::dvec3& p, const glm::dvec3& n, const glm::dvec3& o, const glm::dvec3& u,
-                       const glm::dvec3& v) {
+double area_quadrature(const glm::dvec3& p, const glm::dvec3& n, const glm::dvec3& o, const glm::dvec3& u, const glm::dvec3& v) {
   const GaussLegendreRule rule = gauss_legendre(40);
   const glm::dvec3 normal = glm::normalize(glm::cross(u, v));
   const double jacobian = glm::length(glm::cross(u, v)) / 4.0;

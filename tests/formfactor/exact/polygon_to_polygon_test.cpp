@@ -33,9 +33,7 @@ Polygon floor_square() { return parallelogram({0, 0, 0}, kX, kY); }
 Polygon ceiling(double a, double b, double c) { return parallelogram({0, 0, c}, b * kY, a * kX); }
 
 TEST(PolygonToPolygon, ParallelOpposedUnitSquaresMatchHowell) {
-  const struct {
-    double gap, value;
-  } cases[] = {{1.0, 0.199824896}, {0.5, 0.415253284}, {2.0, 0.068589589}, {10.0, 0.003162057}};
+  const struct { double gap, value; } cases[] = {{1.0, 0.199824896}, {0.5, 0.415253284}, {2.0, 0.068589589}, {10.0, 0.003162057}};
   for (const auto& c : cases) {
     const double f = form_factor(floor_square(), ceiling(1, 1, c.gap));
     EXPECT_NEAR(f, c.value, 1e-9) << c.gap;
@@ -46,9 +44,7 @@ TEST(PolygonToPolygon, ParallelOpposedUnitSquaresMatchHowell) {
 TEST(PolygonToPolygon, PerpendicularRectanglesSharingAnEdgeMatchHowell) {
   // Shared edge of length 1 along x; emitter of width w on the floor, receiver of width h on the
   // wall y = 0 facing +y.
-  const struct {
-    double w, h, value;
-  } cases[] = {{1, 1, 0.200043776}, {1, 2, 0.232852603}, {2, 1, 0.116426301}};
+  const struct { double w, h, value; } cases[] = {{1, 1, 0.200043776}, {1, 2, 0.232852603}, {2, 1, 0.116426301}};
   for (const auto& c : cases) {
     const Polygon emitter = parallelogram({0, 0, 0}, kX, c.w * kY);
     const Polygon receiver = parallelogram({0, 0, 0}, c.h * kZ, kX);
@@ -128,9 +124,7 @@ TEST(PolygonToPolygon, TouchingSkewEdgesConvergeAsTheOrderRises) {
 TEST(PolygonToPolygon, RegularPolygonsConvergeToCoaxialDisks) {
   // Equal-area regular N-gons, rotated against each other by half a sector so that no edges are
   // parallel: the error against Howell's disk value must fall as N grows.
-  const struct {
-    double h, value;
-  } cases[] = {{1.0, 0.381966011}, {3.0, 0.091673087}};
+  const struct { double h, value; } cases[] = {{1.0, 0.381966011}, {3.0, 0.091673087}};
   for (const auto& c : cases) {
     ASSERT_NEAR(howell::coaxial_disks(1, 1, c.h), c.value, 1e-9);
     double previous = std::numeric_limits<double>::infinity();
@@ -232,12 +226,12 @@ TEST(PolygonToPolygon, SubPatchesAddUpToTheWholeFace) {
 
 TEST(PolygonToPolygon, CoplanarAndBackFacingPairsExchangeNothing) {
   const Polygon a = floor_square();
-  EXPECT_EQ(form_factor(a, parallelogram({2, 0, 0}, kX, kY)), 0.0);           // coplanar, apart
-  EXPECT_EQ(form_factor(a, parallelogram({0.5, 0.5, 0}, kX, kY)), 0.0);       // coplanar, overlapping
-  EXPECT_EQ(form_factor(a, a), 0.0);                                         // itself
-  EXPECT_EQ(form_factor(a, parallelogram({0, 0, 1}, kX, kY)), 0.0);           // above, facing up: its back
-  EXPECT_EQ(form_factor(a, parallelogram({0, 0, -1}, kY, kX)), 0.0);          // below, facing it: a's back
-  EXPECT_EQ(form_factor(a, parallelogram({0, 0, 0}, kX, kZ)), 0.0);           // a wall facing away
+  EXPECT_EQ(form_factor(a, parallelogram({2, 0, 0}, kX, kY)), 0.0);      // coplanar, apart
+  EXPECT_EQ(form_factor(a, parallelogram({0.5, 0.5, 0}, kX, kY)), 0.0);  // coplanar, overlapping
+  EXPECT_EQ(form_factor(a, a), 0.0);                                     // itself
+  EXPECT_EQ(form_factor(a, parallelogram({0, 0, 1}, kX, kY)), 0.0);      // above, facing up: its back
+  EXPECT_EQ(form_factor(a, parallelogram({0, 0, -1}, kY, kX)), 0.0);     // below, facing it: a's back
+  EXPECT_EQ(form_factor(a, parallelogram({0, 0, 0}, kX, kZ)), 0.0);      // a wall facing away
 }
 
 TEST(PolygonToPolygon, PartsBehindTheOtherPlaneAreClippedFirst) {

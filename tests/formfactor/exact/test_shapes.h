@@ -23,8 +23,7 @@ inline Polygon parallelogram(const glm::dvec3& origin, const glm::dvec3& u, cons
 
 // A regular n-gon of circumradius r around `centre`, in the plane spanned by unit vectors u and v,
 // facing u × v.
-inline Polygon regular_polygon(const glm::dvec3& centre, const glm::dvec3& u, const glm::dvec3& v, double r,
-                               int n) {
+inline Polygon regular_polygon(const glm::dvec3& centre, const glm::dvec3& u, const glm::dvec3& v, double r, int n) {
   Polygon p;
   for (int k = 0; k < n; ++k) {
     const double angle = 2.0 * std::numbers::pi * k / n;

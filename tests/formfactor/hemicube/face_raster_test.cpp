@@ -64,16 +64,14 @@ TEST(FaceRaster, TrianglesFanningTheWindowCoverEachPixelExactlyOnce) {
       // Same coverage whichever triangle came first.
       std::vector<int> per(ring.size());
       for (std::size_t k = 0; k < ring.size(); ++k) per[k] = count(b, static_cast<std::int32_t>(k));
-      if (!reverse)
-        forward = per;
-      else
-        EXPECT_EQ(per, forward) << trial;
+      if (!reverse) forward = per;
+      else EXPECT_EQ(per, forward) << trial;
     }
   }
 }
 
 TEST(FaceRaster, NearerPolygonWinsInEitherOrder) {
-  const Polygon far = {{-2, -2, 2}, {2, -2, 2}, {2, 2, 2}, {-2, 2, 2}};      // depth 2, covers the window
+  const Polygon far = {{-2, -2, 2}, {2, -2, 2}, {2, 2, 2}, {-2, 2, 2}};                   // depth 2, covers the window
   const Polygon near = {{-0.5, -0.5, 1}, {0.5, -0.5, 1}, {0.5, 0.5, 1}, {-0.5, 0.5, 1}};  // depth 1, a quarter
   for (bool near_first : {false, true}) {
     FaceBuffer b(16, 16, -1.0);

@@ -46,8 +46,8 @@ inline std::vector<PatchPolygon> grid(const glm::dvec3& origin, const glm::dvec3
   std::vector<PatchPolygon> cells;
   for (int b = 0; b < k; ++b)
     for (int a = 0; a < k; ++a)
-      cells.push_back(make_patch(parallelogram(origin + (double(a) / k) * u + (double(b) / k) * v, u / double(k),
-                                               v / double(k))));
+      cells.push_back(
+          make_patch(parallelogram(origin + (double(a) / k) * u + (double(b) / k) * v, u / double(k), v / double(k))));
   return cells;
 }
 
@@ -125,8 +125,7 @@ FormFactorScene transformed(const FormFactorScene& s, Map map) {
 
 // Σ_{i∈I} Σ_{j∈J} A_i F_ij / A_I: the factor between two groups of patches (two faces of a
 // subdivided cube), comparable with the exact factor between the whole faces.
-inline double group_factor(const FormFactorScene& s, const FormFactorMatrix& f, int i_begin, int i_end, int j_begin,
-                           int j_end) {
+inline double group_factor(const FormFactorScene& s, const FormFactorMatrix& f, int i_begin, int i_end, int j_begin, int j_end) {
   double flux = 0.0, area = 0.0;
   for (int i = i_begin; i < i_end; ++i) {
     const double a = s.patches[static_cast<std::size_t>(i)].area;

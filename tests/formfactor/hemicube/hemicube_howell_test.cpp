@@ -37,8 +37,8 @@ TEST(HemicubeHowell, ParallelSquaresGiveTheCentroidFactorExactly) {
     double gap, howell, centroid;
   };
   // Centroid values: 4 × element_to_parallel_rectangle_corner(0.5, 0.5, gap).
-  for (const Case c : {Case{0.5, 0.415253284, 0.554126424}, Case{1.0, 0.199824896, 0.239456470},
-                       Case{2.0, 0.068589589, 0.073477635}}) {
+  for (const Case c :
+       {Case{0.5, 0.415253284, 0.554126424}, Case{1.0, 0.199824896, 0.239456470}, Case{2.0, 0.068589589, 0.073477635}}) {
     const FormFactorScene s = testing::parallel_squares(c.gap);
     EXPECT_NEAR(howell::parallel_opposed_rectangles(1, 1, c.gap), c.howell, 1e-9);
     EXPECT_NEAR(centroid_factor(s, 0, 1), c.centroid, 1e-9);
@@ -99,10 +99,8 @@ TEST(HemicubeHowell, CubeFacesFromTheirCentroids) {
     const int opposite_face = i ^ 1;  // faces come in opposite pairs: (0,1), (2,3), (4,5)
     for (int j = 0; j < 6; ++j) {
       if (j == i) continue;
-      if (j == opposite_face)
-        EXPECT_NEAR(f(i, j), opposite, 1e-13) << i << "→" << j;
-      else
-        EXPECT_NEAR(f(i, j), adjacent, diagonal_mass) << i << "→" << j;
+      if (j == opposite_face) EXPECT_NEAR(f(i, j), opposite, 1e-13) << i << "→" << j;
+      else EXPECT_NEAR(f(i, j), adjacent, diagonal_mass) << i << "→" << j;
     }
   }
   // Against Howell (opposite 0.199824896, adjacent 0.200043776) the centroid bias: +20 % and −5 %.

@@ -44,8 +44,7 @@ inline double occluded_squares_factor(double gap, const SquareOccluder& o) {
     double f = exact::point_to_polygon(p, up, receiver);
     const double x0 = std::max(0.0, px + (o.x - px) * m), x1 = std::min(1.0, px + (o.x + o.side - px) * m);
     const double y0 = std::max(0.0, py + (o.y - py) * m), y1 = std::min(1.0, py + (o.y + o.side - py) * m);
-    if (x1 > x0 && y1 > y0)
-      f -= exact::point_to_polygon(p, up, parallelogram({x0, y0, gap}, {0, y1 - y0, 0}, {x1 - x0, 0, 0}));
+    if (x1 > x0 && y1 > y0) f -= exact::point_to_polygon(p, up, parallelogram({x0, y0, gap}, {0, y1 - y0, 0}, {x1 - x0, 0, 0}));
     return f;
   };
   const std::vector<double> bx = breaks(o.x, o.side, m), by = breaks(o.y, o.side, m);

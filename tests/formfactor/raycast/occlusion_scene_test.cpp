@@ -21,8 +21,8 @@ FormFactorScene scene() {
   return s;
 }
 
-std::vector<std::uint8_t> query(const OcclusionScene& o, const std::vector<glm::dvec3>& from,
-                                const std::vector<glm::dvec3>& to, int a, int b) {
+std::vector<std::uint8_t> query(const OcclusionScene& o, const std::vector<glm::dvec3>& from, const std::vector<glm::dvec3>& to,
+                                int a, int b) {
   std::vector<std::uint8_t> out(from.size(), 9);
   o.blocked(from, to, a, b, out);
   return out;
@@ -33,8 +33,7 @@ TEST(OcclusionScene, OccluderBlocksAndOpenSpaceDoesNot) {
   EXPECT_EQ(o.triangle_count(), 8u);  // four quads, two triangles each
   // Straight up through the occluder's centre, and through its split diagonal (x = y): blocked.
   // Straight up at x = 0.1, beside it: clear.
-  const auto out =
-      query(o, {{0.5, 0.5, 0}, {0.4, 0.4, 0}, {0.1, 0.5, 0}}, {{0.5, 0.5, 1}, {0.4, 0.4, 1}, {0.1, 0.5, 1}}, 0, 1);
+  const auto out = query(o, {{0.5, 0.5, 0}, {0.4, 0.4, 0}, {0.1, 0.5, 0}}, {{0.5, 0.5, 1}, {0.4, 0.4, 1}, {0.1, 0.5, 1}}, 0, 1);
   EXPECT_EQ(out, (std::vector<std::uint8_t>{1, 1, 0}));
 }
 
@@ -83,8 +82,7 @@ TEST(OcclusionScene, EveryPacketWidthGivesTheSameAnswers) {
   for (std::size_t width = 1; width <= 16; ++width) {
     const std::vector<glm::dvec3> f(from.begin(), from.begin() + static_cast<long>(width));
     const std::vector<glm::dvec3> t(to.begin(), to.begin() + static_cast<long>(width));
-    EXPECT_EQ(query(o, f, t, 0, 1), std::vector<std::uint8_t>(all.begin(), all.begin() + static_cast<long>(width)))
-        << width;
+    EXPECT_EQ(query(o, f, t, 0, 1), std::vector<std::uint8_t>(all.begin(), all.begin() + static_cast<long>(width))) << width;
   }
 }
 

@@ -42,8 +42,8 @@ TEST(RaycastConvergence, OccludedErrorFallsWithSamples) {
   // the quadrature of the exact shadowed kernel. Measured mean errors over seeds 1 … 10 fall from
   // 15–31 % at 4 samples to 6.5–8.5 % at 16 and 0.7–1.4 % at 64.
   std::vector<Config> configs;
-  for (const testing::SquareOccluder o : {testing::SquareOccluder{0.25, 0.25, 0.5, 0.5}, {0.35, 0.25, 0.5, 0.5},
-                                          {0.3, 0.3, 0.4, 0.3}}) {
+  for (const testing::SquareOccluder o :
+       {testing::SquareOccluder{0.25, 0.25, 0.5, 0.5}, {0.35, 0.25, 0.5, 0.5}, {0.3, 0.3, 0.4, 0.3}}) {
     FormFactorScene s = testing::parallel_squares(1.0);
     s.occluders.push_back(testing::square_occluder(o.x, o.y, o.side, o.height));
     configs.push_back({s, testing::occluded_squares_factor(1.0, o)});

@@ -22,8 +22,7 @@ TEST(RaycastHowell, ParallelSquaresAtThreeGaps) {
   // Measured mean (max) over the seeds, at 16 and at 64 samples:
   //   gap 0.5: 1.85 % (5.6 %), 0.47 % (1.4 %); gap 1: 1.1 % (3.3 %), 0.27 % (0.84 %);
   //   gap 2: 0.43 % (1.3 %), 0.10 % (0.33 %). Closer squares: steeper kernel, larger error.
-  for (const Case c : {Case{0.5, 0.415253284, 0.04, 0.11, 0.01, 0.03},
-                       Case{1.0, 0.199824896, 0.025, 0.07, 0.006, 0.018},
+  for (const Case c : {Case{0.5, 0.415253284, 0.04, 0.11, 0.01, 0.03}, Case{1.0, 0.199824896, 0.025, 0.07, 0.006, 0.018},
                        Case{2.0, 0.068589589, 0.01, 0.03, 0.0025, 0.007}}) {
     ASSERT_NEAR(howell::parallel_opposed_rectangles(1, 1, c.gap), c.exact, 1e-9);
     const FormFactorScene s = testing::parallel_squares(c.gap);

@@ -61,8 +61,7 @@ TEST(RaycastOccluder, RotatedSceneGivesTheSameValues) {
   // every sample point with it (the samplers follow the vertex order), so the same segments are
   // traced in turned coordinates: equal to rounding.
   const FormFactorScene s = with_occluder({0.35, 0.2, 0.5, 0.5});
-  const FormFactorScene turned =
-      testing::transformed(s, [](const glm::dvec3& p) { return glm::dvec3(1.0 - p.y, p.x, p.z); });
+  const FormFactorScene turned = testing::transformed(s, [](const glm::dvec3& p) { return glm::dvec3(1.0 - p.y, p.x, p.z); });
   for (int n : {16, 64}) {
     const FormFactorMatrix a = raycast_form_factors(s, testing::samples(n, 7));
     const FormFactorMatrix b = raycast_form_factors(turned, testing::samples(n, 7));

@@ -44,14 +44,14 @@ struct Frame {
 
 // Encodes a whole frame, delimiter included, into out. Returns its length, 0 if it does not fit.
 // `scratch` holds the unencoded frame: at least payload_length + kFrameOverhead bytes.
-size_t encode_frame(const FrameHeader& header, const uint8_t* payload, uint8_t* scratch, size_t scratch_bytes,
-                    uint8_t* out, size_t out_bytes);
+size_t encode_frame(const FrameHeader& header, const uint8_t* payload, uint8_t* scratch, size_t scratch_bytes, uint8_t* out,
+                    size_t out_bytes);
 
 enum class DecodeStatus : uint8_t {
-  none,        // nothing complete yet
-  frame,       // a valid frame: see frame()
-  bad_cobs,    // malformed stuffing
-  too_long,    // more bytes than the buffer holds before a delimiter
+  none,      // nothing complete yet
+  frame,     // a valid frame: see frame()
+  bad_cobs,  // malformed stuffing
+  too_long,  // more bytes than the buffer holds before a delimiter
   bad_crc,
   bad_length,  // shorter than a header, or the length field disagrees
 };

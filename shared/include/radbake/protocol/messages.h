@@ -53,7 +53,7 @@ enum class ErrorCode : uint8_t {
   bad_cobs = 1,
   too_long,
   bad_crc,
-  bad_length,     // the payload's size is wrong for its type (COLUMN: detail, the offset where it goes wrong)
+  bad_length,  // the payload's size is wrong for its type (COLUMN: detail, the offset where it goes wrong)
   unknown_type,
   wrong_session,  // detail: none; `value` carries the target's session (it reset)
   bad_version,    // value: the target's protocol version
@@ -79,7 +79,7 @@ struct HelloReply {
   char target_name[kTargetNameBytes];  // NUL-padded
   uint32_t arena_bytes;                // memory for patches (and, resident, the matrix)
   uint8_t max_channels;
-  uint16_t max_payload;                // the largest payload the target accepts in one frame
+  uint16_t max_payload;  // the largest payload the target accepts in one frame
   LinkKind link;
   uint32_t session;
 };
@@ -175,9 +175,9 @@ struct ErrorReply {
 
 struct StatusReply {
   TargetState state;
-  uint16_t shooter;            // the next shooter: its column is wanted when state is need_column
-  uint16_t following;          // streaming with lookahead: the shooter after it (kNoPatch: none)
-  uint16_t shooter_received;   // streaming: entries of each of those columns the target holds
+  uint16_t shooter;           // the next shooter: its column is wanted when state is need_column
+  uint16_t following;         // streaming with lookahead: the shooter after it (kNoPatch: none)
+  uint16_t shooter_received;  // streaming: entries of each of those columns the target holds
   uint16_t following_received;
   uint32_t shots;
   uint64_t emitted_power;

@@ -21,19 +21,17 @@ using namespace rp2040;
 
 // The highest endpoint number the configuration uses, plus one (usb_config.h numbers them 1, 2).
 constexpr uint8_t kEndpointNumbers = 3;
-static_assert(endpoint_number(config::kBulkOut) < kEndpointNumbers &&
-                  endpoint_number(config::kBulkIn) < kEndpointNumbers &&
-                  endpoint_number(config::kHidOut) < kEndpointNumbers &&
-                  endpoint_number(config::kHidIn) < kEndpointNumbers,
+static_assert(endpoint_number(config::kBulkOut) < kEndpointNumbers && endpoint_number(config::kBulkIn) < kEndpointNumbers &&
+                  endpoint_number(config::kHidOut) < kEndpointNumbers && endpoint_number(config::kHidIn) < kEndpointNumbers,
               "every endpoint of usb_config.h needs a slot here");
 
 struct Endpoint {
-  uint8_t* buffer;  // the caller's, until the transfer completes
-  uint16_t length;  // asked for
-  uint16_t moved;   // so far
+  uint8_t* buffer;     // the caller's, until the transfer completes
+  uint16_t length;     // asked for
+  uint16_t moved;      // so far
   uint16_t in_flight;  // bytes of the IN packet the controller holds
   uint16_t max_packet;
-  uint16_t dpram;   // its buffer's offset in the DPRAM
+  uint16_t dpram;  // its buffer's offset in the DPRAM
   bool open;
   bool busy;
   bool stalled;
@@ -115,8 +113,7 @@ void packet_done(uint8_t number, bool in) {
   // IN ends once every byte has gone (one packet at least); OUT also at a short packet.
   const bool ended = e.moved >= e.length || packet < e.max_packet;
   const uint8_t address = static_cast<uint8_t>(number | (in ? kDirIn : 0u));
-  if (ended)
-    complete(e, address);
+  if (ended) complete(e, address);
   else if (!e.stalled)  // a halted endpoint resumes its transfer when the halt is cleared
     start_packet(e, number, in);
 }
@@ -211,8 +208,7 @@ bool dcd_edpt_open(uint8_t address, uint8_t transfer_type, uint16_t max_packet) 
   e->max_packet = max_packet;
   buffer_control(number, in) = 0;
   usb_reg(kUsbBuffStatus) = buff_status_bit(number, in);
-  endpoint_control(number, in) =
-      kEpCtrlEnable | kEpCtrlIntPerBuffer | (uint32_t{transfer_type} << kEpCtrlTypeShift) | e->dpram;
+  endpoint_control(number, in) = kEpCtrlEnable | kEpCtrlIntPerBuffer | (uint32_t{transfer_type} << kEpCtrlTypeShift) | e->dpram;
   return true;
 }
 
