@@ -27,7 +27,7 @@ struct FakePort {
     ++reads;
     largest_read = std::max(largest_read, capacity);
     const size_t n = std::min(capacity, pending.size());
-    std::memcpy(bytes, pending.data(), n);
+    std::copy_n(pending.begin(), n, bytes);  // not memcpy: an empty vector's data() may be null
     pending.erase(pending.begin(), pending.begin() + static_cast<std::ptrdiff_t>(n));
     return n;
   }
