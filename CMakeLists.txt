@@ -15,6 +15,10 @@ list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(RadbakeWarnings)
 include(RadbakeTestTools)
 
+# The real files under ../shared/scenes are read in place by the tests, never copied into the project.
+set(RADBAKE_SHARED_SCENES "${CMAKE_SOURCE_DIR}/../shared/scenes" CACHE PATH
+    "Scenes written elsewhere (shared/scenes beside the project), read in place by the tests")
+
 add_subdirectory(shared)
 add_subdirectory(firmware)
 add_subdirectory(boards)
@@ -24,11 +28,9 @@ if(RADBAKE_BUILD_FUZZERS)
 endif()
 
 if(RADBAKE_BUILD_HOST)
-  if(RADBAKE_BUILD_TESTS)
-    enable_testing()  # before host/, whose libraries register their own test binaries
-  endif()
   add_subdirectory(host)
   if(RADBAKE_BUILD_TESTS)
+    enable_testing()
     add_subdirectory(tests)
   endif()
   if(RADBAKE_BUILD_BENCHMARKS)

@@ -2,7 +2,7 @@
 #pragma once
 
 #include "fixed/quantise.h"
-#include "scenes/analytic_scenes.h"
+#include "analytic/analytic_scenes.h"
 
 namespace radbake::bench {
 

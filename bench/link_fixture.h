@@ -12,7 +12,7 @@
 #include "bake/solve_problem.h"
 #include "formfactor/from_mesh.h"
 #include "formfactor/raycast/raycast.h"
-#include "radiosity_problem.h"
+#include "problem/radiosity_problem.h"
 #include "scene/load_scene.h"
 #include "scene/mesher.h"
 

@@ -1,50 +1,35 @@
-find_package(GTest REQUIRED)
-include(GoogleTest)
+# Every test of the project (the convention: cmake/RadbakeTests.cmake, and the README's "Tests").
+include(RadbakeTests)
 
-# One test binary, tests mirrored one-to-one with the code they test.
-add_executable(radbake_tests
-  firmware/southwell_test.cpp
-  firmware/session_test.cpp
-  firmware/board_loop_test.cpp
-  host/reference_solvers_test.cpp
-  host/quantise_test.cpp
-  host/fixed_vs_reference_test.cpp
-  host/energy_balance_test.cpp
-  host/remote_solve_test.cpp
-  host/target_link_test.cpp
-  host/missing_folders_test.cpp
-  formfactor/cache_test.cpp
-  protocol/hid_report_test.cpp
-  protocol/messages_test.cpp
-  boards/udev_rules_test.cpp
-  support/fixed_error_bound.cpp
-  support/faulty_transport.cpp
-)
-target_link_libraries(radbake_tests PRIVATE radbake_host radbake_formfactor radbake_board_loop GTest::gtest_main)
-target_include_directories(radbake_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-# The udev rule cannot include the shared USB identity; its test reads it.
-target_compile_definitions(radbake_tests PRIVATE RADBAKE_UDEV_RULES="${PROJECT_SOURCE_DIR}/boards/udev/60-radbake.rules")
-radbake_warnings(radbake_tests)
-gtest_discover_tests(radbake_tests DISCOVERY_TIMEOUT 60)
+# Helpers several folders' tests share.
+add_subdirectory(support)
 
+# Unit tests, one folder per code folder: firmware/ and shared/ first, then host/ in dependency order.
+add_subdirectory(firmware)
+add_subdirectory(protocol)
+add_subdirectory(usb)
+add_subdirectory(usbredir)
+add_subdirectory(boards)
+add_subdirectory(io)
+add_subdirectory(reference)
+add_subdirectory(fixed)
+add_subdirectory(transport)
+add_subdirectory(target)
+add_subdirectory(scene)
+add_subdirectory(image)
+add_subdirectory(formfactor)
+add_subdirectory(display)
+add_subdirectory(render)
+add_subdirectory(lightmap)
+add_subdirectory(export)
 add_subdirectory(bake)
+add_subdirectory(bench)
 
-# The float check must be able to fail: the same flag on a file with one double in it has to be
-# refused by the compiler, or the firmware check proves nothing.
-if(RADBAKE_FLOAT_CHECK_FLAG)
-  add_test(NAME firmware_float_check_catches_a_double
-    COMMAND ${CMAKE_CXX_COMPILER} ${RADBAKE_FLOAT_CHECK_FLAG} -c ${CMAKE_CURRENT_SOURCE_DIR}/firmware/float_canary.cpp -o float_canary.o)
-  # Passes only on the compiler's own complaint about floating point, not on any failure.
-  set_tests_properties(firmware_float_check_catches_a_double PROPERTIES PASS_REGULAR_EXPRESSION "SSE (register|disabled)")
-endif()
-
-# No heap in the firmware: the core's objects must not reference an allocator. (Each board's
-# image gets the stronger link-time check; this catches it on the host build already.)
-if(TARGET radbake_solver_float_check)
-  add_test(NAME firmware_core_references_no_allocator
-    COMMAND ${CMAKE_COMMAND} -DNM=${CMAKE_NM} "-DOBJECTS=$<TARGET_OBJECTS:radbake_solver_float_check>"
-            -P ${CMAKE_CURRENT_SOURCE_DIR}/firmware/check_no_heap.cmake)
-endif()
+# System tests, one folder per thing they prove: stability at the extremes, the Cortex-M images
+# under QEMU, and the CLI as a user runs it.
+add_subdirectory(stability)
+add_subdirectory(qemu)
+add_subdirectory(cli)
 
 # The tree keeps its format: scripts/format --check lists any source .clang-format would change.
 find_program(RADBAKE_CLANG_FORMAT clang-format)
@@ -53,91 +38,3 @@ if(RADBAKE_CLANG_FORMAT)
 else()
   radbake_test_tool_missing("clang-format (Debian: clang-format), for the format check")
 endif()
-
-# The CLI as a user runs it: exit status and the shape of what it prints.
-add_test(NAME cli_devices_lists_as_json COMMAND radbake devices --json)
-set_tests_properties(cli_devices_lists_as_json PROPERTIES PASS_REGULAR_EXPRESSION "\"devices\": \\[")
-add_test(NAME cli_demo_solves_on_the_emulator COMMAND radbake demo)
-set_tests_properties(cli_demo_solves_on_the_emulator PROPERTIES
-  PASS_REGULAR_EXPRESSION "solved on 'emulator'.*shots [0-9]+ \\(converged\\).*largest relative difference, fixed point vs direct: [0-9.e-]+")
-add_test(NAME cli_rejects_a_bad_option COMMAND radbake demo --tolerance 2)
-set_tests_properties(cli_rejects_a_bad_option PROPERTIES WILL_FAIL TRUE)
-set(_scenes ${RADBAKE_SHARED_SCENES})
-add_test(NAME cli_scene_loads_the_measured_cornell_box COMMAND radbake scene ${_scenes}/cornell_box.obj)
-set_tests_properties(cli_scene_loads_the_measured_cornell_box PROPERTIES PASS_REGULAR_EXPRESSION "1898 patches, 3 channels")
-# A bad file: a non-zero exit, and a message naming the file and line (two tests, since CTest
-# checks either the status or the output, not both).
-foreach(bad_line invalid-face-definition:15 invalid-relative-face-index:1)
-  string(REPLACE ":" ";" _parts ${bad_line})
-  list(GET _parts 0 bad)
-  list(GET _parts 1 line)
-  add_test(NAME cli_scene_refuses_${bad} COMMAND radbake scene ${_scenes}/bad/${bad}.obj)
-  set_tests_properties(cli_scene_refuses_${bad} PROPERTIES WILL_FAIL TRUE)
-  add_test(NAME cli_scene_names_the_line_of_${bad} COMMAND radbake scene ${_scenes}/bad/${bad}.obj)
-  set_tests_properties(cli_scene_names_the_line_of_${bad} PROPERTIES PASS_REGULAR_EXPRESSION "${bad}.obj:${line}: ")
-endforeach()
-
-# radbake formfactors end to end, and its cache: a miss, then a hit on the same geometry.
-set(_ffcache ${CMAKE_CURRENT_BINARY_DIR}/ffcache)
-add_test(NAME cli_formfactors_cache_cleared COMMAND ${CMAKE_COMMAND} -E rm -rf ${_ffcache})
-set_tests_properties(cli_formfactors_cache_cleared PROPERTIES FIXTURES_SETUP ffcache)
-add_test(NAME cli_formfactors_computes_and_caches
-  COMMAND radbake formfactors ${PROJECT_SOURCE_DIR}/scenes/cornell-box.obj --patch-size 140 --quiet
-          --cache ${_ffcache} --out ${CMAKE_CURRENT_BINARY_DIR}/ff.csv)
-set_tests_properties(cli_formfactors_computes_and_caches PROPERTIES FIXTURES_REQUIRED ffcache FIXTURES_SETUP ffcache_filled
-  PASS_REGULAR_EXPRESSION "exact-unoccluded \\(cache miss\\).*reciprocity error [0-9.e-]+, ")
-add_test(NAME cli_formfactors_hits_the_cache
-  COMMAND radbake formfactors ${PROJECT_SOURCE_DIR}/scenes/cornell-box.obj --patch-size 140 --quiet
-          --cache ${_ffcache} --out ${CMAKE_CURRENT_BINARY_DIR}/ff.csv)
-set_tests_properties(cli_formfactors_hits_the_cache PROPERTIES FIXTURES_REQUIRED "ffcache;ffcache_filled"
-  PASS_REGULAR_EXPRESSION "cache hit")
-
-# Both shared scenes load, mesh and produce form factors with the methods that see occlusion.
-foreach(case cornell_box:140 CornellBox-Original:0.5)
-  string(REPLACE ":" ";" _parts ${case})
-  list(GET _parts 0 name)
-  list(GET _parts 1 size)
-  foreach(method raycast hemicube high)
-    add_test(NAME cli_formfactors_${method}_${name}
-      COMMAND radbake formfactors ${_scenes}/${name}.obj --method ${method} --samples 4 --resolution 32
-              --patch-size ${size} --no-cache --quiet --out ${CMAKE_CURRENT_BINARY_DIR}/ff-${method}-${name}.csv)
-    set_tests_properties(cli_formfactors_${method}_${name} PROPERTIES
-      PASS_REGULAR_EXPRESSION "[0-9]+ patches, ${method} \\(cache off\\).*row sums [0-9.]+\\.\\.[0-9.]+ .*reciprocity error.*culled [0-9]+ patches")
-  endforeach()
-endforeach()
-# Floor patches wholly under the blocks are culled, and named by surface.
-add_test(NAME cli_formfactors_high_culls_under_the_blocks
-  COMMAND radbake formfactors ${PROJECT_SOURCE_DIR}/scenes/cornell-box.obj --method high --samples 4 --patch-size 55
-          --no-cache --quiet --out ${CMAKE_CURRENT_BINARY_DIR}/ff-high-culled.csv)
-set_tests_properties(cli_formfactors_high_culls_under_the_blocks PROPERTIES
-  PASS_REGULAR_EXPRESSION "culled [1-9][0-9]* patches, area [0-9.e+]+ \\(floor [0-9]+\\)")
-
-# radbake bake as a user runs it: a small Cornell box end to end, and each kind of bad input failing
-# with a non-zero exit and a message that names what is wrong (two tests each: CTest checks either
-# the status or the output).
-set(_bake_text "${PROJECT_SOURCE_DIR}/scenes/cornell-box.obj --patch-size 140 --ff-samples 4 --quiet --cache ${CMAKE_CURRENT_BINARY_DIR}/bakecache")
-separate_arguments(_bake_args UNIX_COMMAND "${_bake_text}")
-add_test(NAME cli_bake_bakes_the_cornell_box COMMAND radbake bake ${_bake_args} --out ${CMAKE_CURRENT_BINARY_DIR}/bake-cli)
-set_tests_properties(cli_bake_bakes_the_cornell_box PROPERTIES
-  PASS_REGULAR_EXPRESSION "153 patches.*converged.*view.png, lightmap.png, lightmap.exr, scene.glb")
-foreach(case
-    "missing_scene|${CMAKE_CURRENT_BINARY_DIR}/no-such-scene.obj --out ${CMAKE_CURRENT_BINARY_DIR}/bake-x|no-such-scene.obj"
-    "unknown_target|${_bake_text} --target bluetooth:1 --out ${CMAKE_CURRENT_BINARY_DIR}/bake-x|bluetooth"
-    "unknown_preset|${_bake_text} --quality ultra --out ${CMAKE_CURRENT_BINARY_DIR}/bake-x|ultra"
-    "unwritable_output|${_bake_text} --out /proc/radbake-bake|/proc"
-    "camera_inside_a_wall|${_bake_text} --camera 278,274,559.2,278,274,0,0,1,0,40 --out ${CMAKE_CURRENT_BINARY_DIR}/bake-x|back_wall")
-  string(REPLACE "|" ";" _parts "${case}")
-  list(GET _parts 0 name)
-  list(GET _parts 1 args)
-  list(GET _parts 2 says)
-  separate_arguments(args UNIX_COMMAND "${args}")
-  add_test(NAME cli_bake_refuses_${name} COMMAND radbake bake ${args})
-  set_tests_properties(cli_bake_refuses_${name} PROPERTIES WILL_FAIL TRUE)
-  add_test(NAME cli_bake_names_the_problem_of_${name} COMMAND radbake bake ${args})
-  set_tests_properties(cli_bake_names_the_problem_of_${name} PROPERTIES PASS_REGULAR_EXPRESSION "${says}")
-endforeach()
-add_subdirectory(qemu)
-add_subdirectory(stability)
-add_subdirectory(usb)
-add_subdirectory(benchsweep)
-add_subdirectory(usbredir)

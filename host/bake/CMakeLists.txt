@@ -20,7 +20,7 @@ add_library(radbake_bake STATIC
   baker.cpp
 )
 add_library(radbake::bake ALIAS radbake_bake)
-target_include_directories(radbake_bake PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
-target_link_libraries(radbake_bake PUBLIC radbake_host radbake_formfactor radbake_scene nlohmann_json::nlohmann_json
+radbake_host_include_root(radbake_bake bake)
+target_link_libraries(radbake_bake PUBLIC radbake_target radbake_formfactor radbake_scene radbake_fixed radbake_io nlohmann_json::nlohmann_json
                       PRIVATE radbake_display radbake_lightmap radbake_render radbake_export radbake_image)
 radbake_warnings(radbake_bake)

@@ -7,7 +7,7 @@
 #include <glm/vec3.hpp>
 
 #include "formfactor/patch_geometry.h"
-#include "radiosity_problem.h"
+#include "problem/radiosity_problem.h"
 #include "scene/mesher.h"
 #include "scene/scene.h"
 

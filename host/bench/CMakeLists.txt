@@ -16,7 +16,7 @@ add_library(radbake_benchsweep STATIC
   target_instructions.cpp
   view_comparison.cpp
 )
-target_include_directories(radbake_benchsweep PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
-target_link_libraries(radbake_benchsweep PUBLIC radbake_bake radbake_host radbake_formfactor radbake_scene nlohmann_json::nlohmann_json
+radbake_host_include_root(radbake_benchsweep bench)
+target_link_libraries(radbake_benchsweep PUBLIC radbake_bake radbake_reference radbake_formfactor radbake_scene nlohmann_json::nlohmann_json
                       radbake_render radbake_display radbake_image)
 radbake_warnings(radbake_benchsweep)

@@ -3,7 +3,7 @@ find_package(nlohmann_json 3 REQUIRED)
 
 add_executable(radbake main.cpp demo_command.cpp devices_command.cpp scene_command.cpp formfactors_command.cpp bake_command.cpp
   bench_command.cpp)
-target_link_libraries(radbake PRIVATE radbake_benchsweep radbake_bake radbake_host radbake_formfactor radbake_scene CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(radbake PRIVATE radbake_benchsweep radbake_bake radbake_analytic radbake_reference radbake_formfactor radbake_scene CLI11::CLI11 nlohmann_json::nlohmann_json)
 radbake_warnings(radbake)
 # One translation unit: CLI11 2.1 (Debian's) defines its validators as namespace-scope objects in
 # the header, so every file including it compiled ~1 MB of the same code (8 s each in release,

@@ -9,7 +9,7 @@
 #include "commands.h"
 #include "fixed/fixed_solve.h"
 #include "reference/reference_solver.h"
-#include "scenes/analytic_scenes.h"
+#include "analytic/analytic_scenes.h"
 #include "target/emulator_transport.h"
 #include "target/remote_solve.h"
 

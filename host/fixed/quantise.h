@@ -15,7 +15,7 @@
 #include <vector>
 
 #include "radbake/fixed_point.h"
-#include "radiosity_problem.h"
+#include "problem/radiosity_problem.h"
 
 namespace radbake {
 

@@ -10,7 +10,7 @@
 #include <span>
 #include <string_view>
 
-#include "radiosity_problem.h"
+#include "problem/radiosity_problem.h"
 #include "reference/reference_solver.h"
 
 namespace radbake::reference {

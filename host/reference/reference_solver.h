@@ -19,7 +19,7 @@
 #include <string_view>
 #include <vector>
 
-#include "radiosity_problem.h"
+#include "problem/radiosity_problem.h"
 
 namespace radbake {
 

@@ -32,8 +32,7 @@ add_library(radbake_transport STATIC
   open_transport.cpp
 )
 add_library(radbake::transport ALIAS radbake_transport)
-# host/, so that users write #include "transport/transport.h".
-target_include_directories(radbake_transport PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
+radbake_host_include_root(radbake_transport transport)
 # Private: no public header of this library includes libusb.h or hidapi.h (only the internal
 # descriptor and error-mapping headers do, and the tests link the libraries themselves).
 target_link_libraries(radbake_transport PRIVATE PkgConfig::RADBAKE_LIBUSB PkgConfig::RADBAKE_HIDAPI)
@@ -41,19 +40,3 @@ target_link_libraries(radbake_transport PRIVATE PkgConfig::RADBAKE_LIBUSB PkgCon
 target_link_libraries(radbake_transport PUBLIC radbake_protocol)
 target_compile_features(radbake_transport PUBLIC cxx_std_20)
 radbake_warnings(radbake_transport)
-
-# Tests (tests/transport/, mirrored one-to-one with these files). They need no device: ptys,
-# loopback sockets made by the test, fake sysfs trees and hand-built descriptors stand in.
-if(NOT DEFINED RADBAKE_BUILD_TESTS OR RADBAKE_BUILD_TESTS)
-  find_package(GTest REQUIRED)
-  include(GoogleTest)
-  cmake_path(ABSOLUTE_PATH CMAKE_CURRENT_SOURCE_DIR NORMALIZE OUTPUT_VARIABLE _transport_dir)
-  cmake_path(APPEND _transport_dir ../../tests/transport OUTPUT_VARIABLE _transport_tests_dir)
-  cmake_path(NORMAL_PATH _transport_tests_dir)
-  file(GLOB _transport_test_sources CONFIGURE_DEPENDS ${_transport_tests_dir}/*.cpp)
-  add_executable(radbake_transport_tests ${_transport_test_sources})
-  target_link_libraries(radbake_transport_tests PRIVATE radbake_transport GTest::gtest_main
-    PkgConfig::RADBAKE_LIBUSB PkgConfig::RADBAKE_HIDAPI)
-  radbake_warnings(radbake_transport_tests)
-  gtest_discover_tests(radbake_transport_tests DISCOVERY_TIMEOUT 60)
-endif()

@@ -1,21 +1,11 @@
 # The bake end to end (host/bake): its own binary, since each test runs the emulator board.
-add_executable(radbake_bake_tests baker_test.cpp form_factor_stage_test.cpp ${CMAKE_CURRENT_SOURCE_DIR}/../scene/temp_dir.cpp)
-target_include_directories(radbake_bake_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../scene ${CMAKE_CURRENT_SOURCE_DIR}/..)
-target_link_libraries(radbake_bake_tests PRIVATE radbake_bake GTest::gtest_main)
-target_compile_definitions(radbake_bake_tests PRIVATE RADBAKE_SHARED_SCENES="${RADBAKE_SHARED_SCENES}"
-                           RADBAKE_PROJECT_SCENES="${PROJECT_SOURCE_DIR}/scenes")
-radbake_warnings(radbake_bake_tests)
 # One QEMU at a time (tests/qemu): one of these tests runs the Cortex-M3 image.
-gtest_discover_tests(radbake_bake_tests DISCOVERY_TIMEOUT 60 PROPERTIES RESOURCE_LOCK qemu)
+radbake_test_binary(bake SOURCES baker_test.cpp form_factor_stage_test.cpp LINKS radbake_bake radbake_scene_test_support
+                    PROPERTIES RESOURCE_LOCK qemu)
 
 # `bake --count-instructions` on the Cortex-M images under QEMU (skipped without them).
-add_executable(radbake_counted_bake_tests counted_bake_test.cpp ${CMAKE_CURRENT_SOURCE_DIR}/../scene/temp_dir.cpp)
-target_include_directories(radbake_counted_bake_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../scene ${CMAKE_CURRENT_SOURCE_DIR}/..)
-target_link_libraries(radbake_counted_bake_tests PRIVATE radbake_bake GTest::gtest_main)
-target_compile_definitions(radbake_counted_bake_tests PRIVATE RADBAKE_SHARED_SCENES="${RADBAKE_SHARED_SCENES}"
-                           RADBAKE_PROJECT_SCENES="${PROJECT_SOURCE_DIR}/scenes")
-radbake_warnings(radbake_counted_bake_tests)
-gtest_discover_tests(radbake_counted_bake_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300 RESOURCE_LOCK qemu)
+radbake_test_binary(counted_bake SOURCES counted_bake_test.cpp LINKS radbake_bake radbake_scene_test_support
+                    PROPERTIES TIMEOUT 300 RESOURCE_LOCK qemu)
 # The flag as a user gives it: refused on the emulator with a non-zero exit and a message naming the
 # flag and the target (two tests: CTest checks either the status or the output).
 set(_count_args ${PROJECT_SOURCE_DIR}/scenes/cornell-box.obj --out ${CMAKE_CURRENT_BINARY_DIR}/count-x --target emulator

@@ -1,5 +1,5 @@
 // The fixed-point core on its own: exact integer results worked out by hand, the arena's edges,
-// saturation, shooter choice and every refusal. Host-side scenes and bounds are in tests/host.
+// saturation, shooter choice and every refusal. Host-side scenes and bounds are in tests/fixed.
 #include "solver/southwell.h"
 
 #include <gtest/gtest.h>

@@ -1,22 +1,13 @@
 # The Cortex-M images under qemu-system-arm, driven by the host as a board is (issue 6), and the
 # checks their builds make, proven able to fail.
-add_executable(radbake_qemu_tests qemu_target_test.cpp)
-target_link_libraries(radbake_qemu_tests PRIVATE radbake_host GTest::gtest_main)
-target_include_directories(radbake_qemu_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
-radbake_warnings(radbake_qemu_tests)
 # One QEMU at a time: on a two-core machine two emulated boards slow each other past the link's timeouts.
-gtest_discover_tests(radbake_qemu_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300 RESOURCE_LOCK qemu)
+radbake_test_binary(qemu SOURCES qemu_target_test.cpp LINKS radbake_target radbake_analytic PROPERTIES TIMEOUT 300 RESOURCE_LOCK qemu)
 
 # Instruction counts and link throughput of the images (scripts/bench-qemu); figures, not a test.
 add_executable(radbake_qemu_bench qemu_bench.cpp)
-target_link_libraries(radbake_qemu_bench PRIVATE radbake_host)
+target_link_libraries(radbake_qemu_bench PRIVATE radbake_target radbake_analytic)
 target_include_directories(radbake_qemu_bench PRIVATE ${PROJECT_SOURCE_DIR}/bench)
 radbake_warnings(radbake_qemu_bench)
-# The reading of the images' counters (host/target/instruction_counts.h), on made-up counter text.
-add_executable(radbake_instruction_counts_tests instruction_counts_test.cpp)
-target_link_libraries(radbake_instruction_counts_tests PRIVATE radbake_host GTest::gtest_main)
-radbake_warnings(radbake_instruction_counts_tests)
-gtest_discover_tests(radbake_instruction_counts_tests DISCOVERY_TIMEOUT 60)
 # The benchmark script's quick mode: it prints every figure and two -icount runs of each count
 # agree (the script fails otherwise); skipped (77) without QEMU or the images.
 add_test(NAME qemu_bench_quick_counts_agree

@@ -31,7 +31,7 @@
 
 #include "bench_scenes.h"
 #include "fixed/fixed_solve.h"
-#include "scenes/analytic_scenes.h"
+#include "analytic/analytic_scenes.h"
 #include "solver/southwell.h"
 #include "target/counts_file.h"
 #include "target/instruction_counts.h"

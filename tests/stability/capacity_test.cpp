@@ -14,7 +14,7 @@
 #include <string>
 
 #include "fixed/fixed_solve.h"
-#include "scenes/analytic_scenes.h"
+#include "analytic/analytic_scenes.h"
 #include "session/session.h"
 #include "stability/solve_checks.h"
 #include "support/fixed_error_bound.h"

@@ -11,7 +11,7 @@
 
 #include "fixed/fixed_solve.h"
 #include "formfactor/exact/howell.h"
-#include "scenes/analytic_scenes.h"
+#include "analytic/analytic_scenes.h"
 #include "stability/rectangle_room.h"
 #include "stability/reference_solution.h"
 #include "stability/solve_checks.h"

@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "formfactor/exact/axis_rectangles.h"
-#include "radiosity_problem.h"
+#include "problem/radiosity_problem.h"
 
 namespace radbake::stability {
 

@@ -6,7 +6,7 @@
 
 #include <vector>
 
-#include "radiosity_problem.h"
+#include "problem/radiosity_problem.h"
 
 namespace radbake::stability {
 

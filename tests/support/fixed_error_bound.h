@@ -17,7 +17,7 @@
 #include <vector>
 
 #include "fixed/fixed_solve.h"
-#include "radiosity_problem.h"
+#include "problem/radiosity_problem.h"
 
 namespace radbake::testing {
 

@@ -1,19 +1,14 @@
 # The emulator's usb-redir controller driver against a usb-redir guest parser in the same process.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(usbredirparser REQUIRED IMPORTED_TARGET libusbredirparser-0.5)
-add_executable(radbake_usbredir_tests guest.cpp usbredir_dcd_test.cpp)
-# tests/ for "usbredir/guest.h", host/ for the host's HID report framing the test speaks.
-target_include_directories(radbake_usbredir_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests ${PROJECT_SOURCE_DIR}/host)
-target_link_libraries(radbake_usbredir_tests PRIVATE radbake_emulator_usb radbake_transport PkgConfig::usbredirparser
-                                                     GTest::gtest_main)
-radbake_warnings(radbake_usbredir_tests)
-gtest_discover_tests(radbake_usbredir_tests DISCOVERY_TIMEOUT 60)
+# The test speaks the host's HID report framing (radbake_transport).
+radbake_test_binary(usbredir SOURCES guest.cpp usbredir_dcd_test.cpp
+                    LINKS radbake_emulator_usb radbake_transport PkgConfig::usbredirparser)
 
 # The guest harness's tool that halts endpoints the way any host may, so the bake after it must
 # clear the halts (not part of the product; copied into the guest's initramfs).
 pkg_check_modules(libusb REQUIRED IMPORTED_TARGET libusb-1.0)
 add_executable(radbake-endpoint-halt endpoint_halt_tool.cpp)
-target_include_directories(radbake-endpoint-halt PRIVATE ${PROJECT_SOURCE_DIR}/host)
 target_link_libraries(radbake-endpoint-halt PRIVATE radbake_transport PkgConfig::libusb)
 radbake_warnings(radbake-endpoint-halt)
 

@@ -17,26 +17,9 @@ add_library(radbake_ff_raycast STATIC
   polygon_sampler.cpp
 )
 add_library(radbake::ff_raycast ALIAS radbake_ff_raycast)
-# host/, so that users write #include "formfactor/raycast/...".
-target_include_directories(radbake_ff_raycast PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/../..)
+radbake_host_include_root(radbake_ff_raycast formfactor)
 # Embree and the exact kernels appear only in the internal headers, so they stay private (a static
 # library's private link dependencies are still carried to the final link).
 target_link_libraries(radbake_ff_raycast PUBLIC glm::glm PRIVATE radbake_ff_rows radbake_ff_exact embree Threads::Threads)
 target_compile_features(radbake_ff_raycast PUBLIC cxx_std_20)
 radbake_warnings(radbake_ff_raycast)
-
-# Tests: tests/formfactor/raycast/, using the scene builders of tests/formfactor/hemicube/.
-if(NOT DEFINED RADBAKE_BUILD_TESTS OR RADBAKE_BUILD_TESTS)
-  find_package(GTest REQUIRED)
-  include(GoogleTest)
-  cmake_path(ABSOLUTE_PATH CMAKE_CURRENT_SOURCE_DIR NORMALIZE OUTPUT_VARIABLE _ff_raycast_dir)
-  cmake_path(APPEND _ff_raycast_dir ../../../tests/formfactor OUTPUT_VARIABLE _ff_tests_dir)
-  cmake_path(NORMAL_PATH _ff_tests_dir)
-  file(GLOB _ff_raycast_test_sources CONFIGURE_DEPENDS ${_ff_tests_dir}/raycast/*.cpp)
-  add_executable(radbake_ff_raycast_tests ${_ff_raycast_test_sources})
-  # The tests reach the internal headers (sampler, random numbers, Embree scene) as well as the API.
-  target_link_libraries(radbake_ff_raycast_tests PRIVATE radbake_ff_raycast radbake_ff_exact embree GTest::gtest_main)
-  target_include_directories(radbake_ff_raycast_tests PRIVATE ${_ff_tests_dir}/raycast ${_ff_tests_dir}/hemicube)
-  radbake_warnings(radbake_ff_raycast_tests)
-  gtest_discover_tests(radbake_ff_raycast_tests DISCOVERY_TIMEOUT 60)
-endif()

@@ -4,7 +4,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "radiosity_problem.h"
+#include "problem/radiosity_problem.h"
 
 namespace radbake {
 

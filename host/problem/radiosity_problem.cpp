@@ -1,4 +1,4 @@
-#include "radiosity_problem.h"
+#include "problem/radiosity_problem.h"
 
 #include <cmath>
 #include <stdexcept>

@@ -15,7 +15,7 @@
 
 #include "fixed/fixed_solve.h"
 #include "reference/reference_solver.h"
-#include "scenes/analytic_scenes.h"
+#include "analytic/analytic_scenes.h"
 #include "support/fixed_error_bound.h"
 
 namespace radbake {

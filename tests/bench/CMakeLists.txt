@@ -1,17 +1,8 @@
 # radbake bench: its library parts on hand-made inputs (own binary), and the command end to end.
-add_executable(radbake_benchsweep_tests
-  pareto_test.cpp
-  field_error_test.cpp
-  bench_table_test.cpp
-  patch_field_test.cpp
-  view_difference_test.cpp
-  reference_view_test.cpp
-  target_instructions_test.cpp
-)
-target_link_libraries(radbake_benchsweep_tests PRIVATE radbake_benchsweep radbake_render GTest::gtest_main)
-target_compile_definitions(radbake_benchsweep_tests PRIVATE RADBAKE_PROJECT_SCENES="${PROJECT_SOURCE_DIR}/scenes")
-radbake_warnings(radbake_benchsweep_tests)
-gtest_discover_tests(radbake_benchsweep_tests DISCOVERY_TIMEOUT 60)
+radbake_test_binary(bench
+  SOURCES pareto_test.cpp field_error_test.cpp bench_table_test.cpp patch_field_test.cpp view_difference_test.cpp
+          reference_view_test.cpp target_instructions_test.cpp
+  LINKS radbake_benchsweep radbake_render)
 
 # The quick sweep as CI runs it: the command works and writes a CSV with the header and one row per
 # point (its figures are not asserted: they are measurements).

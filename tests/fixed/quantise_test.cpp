@@ -6,7 +6,7 @@
 #include <cmath>
 #include <numeric>
 
-#include "scenes/analytic_scenes.h"
+#include "analytic/analytic_scenes.h"
 
 namespace radbake {
 namespace {

@@ -1,4 +1,4 @@
-#include "scenes/analytic_scenes.h"
+#include "analytic/analytic_scenes.h"
 
 #include <algorithm>
 #include <cmath>

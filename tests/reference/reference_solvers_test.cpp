@@ -15,8 +15,8 @@
 #include <utility>
 #include <vector>
 
-#include "radiosity_problem.h"
-#include "scenes/analytic_scenes.h"
+#include "problem/radiosity_problem.h"
+#include "analytic/analytic_scenes.h"
 
 namespace radbake {
 namespace {

@@ -10,7 +10,7 @@
 #include "fixed/fixed_solve.h"
 #include "formfactor/raycast/raycast.h"
 #include "radbake/protocol/cobs.h"
-#include "scenes/analytic_scenes.h"
+#include "analytic/analytic_scenes.h"
 #include "support/faulty_transport.h"
 #include "target/emulator_transport.h"
 #include "transport/serial_transport.h"

@@ -1,0 +1,1 @@
+radbake_test_binary(display SOURCES vertex_radiosity_test.cpp LINKS radbake_display)
