@@ -178,12 +178,9 @@ uint32_t boot_session(uint32_t requested) {
 uint8_t g_usb_id[6] = {'R', 'B', 'E', 'M'};
 emulator::UsbLink g_usb_link;
 
-// The session behind the USB stack, the stack behind usb-redir: the loop a USB board runs, with
-// usb_link_turn standing in for the controller's interrupt. The peer hanging up is the device
-// unplugged: like the other links, the board then exits. Not the boards' loop
-// (firmware/board/board_loop.h): a turn here moves everything the peer sent through the stack,
-// in several rounds since the stack's queue is smaller than a frame, and then shoots whether or
-// not bytes came (usb_link_turn's contract, which tests/usbredir holds it to).
+// The session behind the USB stack, the stack behind usb-redir, run by the boards' loop with
+// usb-redir as its port (usb_link.h). The peer hanging up is the device unplugged: like the other
+// links, the board then exits.
 int serve_usbredir(const Options& options, int port) {
   const int connection = accept_one(port, "usbredir");
   sockaddr_in address{};
@@ -202,14 +199,9 @@ int serve_usbredir(const Options& options, int port) {
                                                                   protocol::LinkKind::usb_bulk, boot_session(options.session));
   const fw::SessionMemory memory = g_memory.memory(options.profile.arena_bytes, options.profile.max_payload);
   fw::session_init(g_session, identity, memory, emulator::usb_link_writer(g_usb_link));
-  for (;;) {
-    const bool busy = g_session.state == protocol::TargetState::solving;
-    const int wait = emulator::usbredir_wait_ms();
-    pollfd p{connection, emulator::usbredir_poll_events(), 0};
-    if (::poll(&p, 1, busy ? 0 : wait >= 0 ? wait : 1000) < 0 && errno != EINTR) return 1;
-    if (!emulator::usb_link_turn(g_usb_link, g_session)) return 0;  // the peer unplugged the device
-    if (busy) fw::session_poll(g_session, 8);
-  }
+  emulator::UsbRedirPort usb_port{g_usb_link, connection};
+  while (!usb_port.unplugged) fw::board_loop_turn(g_session, usb_port);
+  return 0;
 }
 
 }  // namespace

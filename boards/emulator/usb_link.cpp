@@ -1,5 +1,9 @@
 #include "usb_link.h"
 
+#include <poll.h>
+
+#include <cerrno>
+#include <cstdlib>
 #include <initializer_list>
 
 #include "usb/hid_class.h"
@@ -20,27 +24,31 @@ void write_to_host(void* context, const uint8_t* bytes, size_t length) {
 
 fw::LinkWriter usb_link_writer(UsbLink& link) { return {&link, write_to_host}; }
 
-bool usb_link_receive(UsbLink& link, fw::Session& session) {
-  uint8_t bytes[256];
-  bool any = false;
-  for (bool hid : {false, true}) {
-    for (;;) {
-      const size_t n = hid ? fw::usb::hid_read(bytes, sizeof bytes) : fw::usb::vendor_read(bytes, sizeof bytes);
-      if (n == 0) break;
-      link.hid = hid;
-      fw::session_switch_link(session, hid ? protocol::LinkKind::usb_hid : protocol::LinkKind::usb_bulk);
-      fw::session_receive(session, bytes, n);
-      any = true;
-    }
+size_t UsbRedirPort::read(fw::Session& session, uint8_t* bytes, size_t capacity) {
+  if (unplugged || !usbredir_service()) {
+    unplugged = true;
+    return 0;
   }
-  return any;
+  for (bool hid : {false, true}) {
+    const size_t n = hid ? fw::usb::hid_read(bytes, capacity) : fw::usb::vendor_read(bytes, capacity);
+    if (n == 0) continue;
+    link.hid = hid;
+    fw::session_switch_link(session, hid ? protocol::LinkKind::usb_hid : protocol::LinkKind::usb_bulk);
+    return n;
+  }
+  return 0;
 }
 
-bool usb_link_turn(UsbLink& link, fw::Session& session) {
-  if (!usbredir_service()) return false;
-  while (usb_link_receive(link, session))
-    if (!usbredir_service()) return false;
-  return usbredir_service();  // the answers the session queued last
+void UsbRedirPort::wait(fw::Session&) {
+  if (unplugged) return;
+  const int deadline = usbredir_wait_ms();
+  pollfd p{connection, usbredir_poll_events(), 0};
+  if (::poll(&p, 1, deadline >= 0 ? deadline : idle_wait_ms) < 0 && errno != EINTR) std::exit(1);  // as the stream links
+}
+
+void UsbRedirPort::turn_done(fw::Session&) {
+  // The answers the session queued this turn.
+  if (!unplugged && !usbredir_service()) unplugged = true;
 }
 
 }  // namespace radbake::emulator

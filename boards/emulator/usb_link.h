@@ -18,13 +18,24 @@ struct UsbLink {
 // The session's LinkWriter for `link`.
 fw::LinkWriter usb_link_writer(UsbLink& link);
 
-// Hands what the two interfaces received to the session; true if there was anything.
-bool usb_link_receive(UsbLink& link, fw::Session& session);
+// usb-redir (usbredir_dcd.h) as the boards' loop's port (firmware/board/board_loop.h), the
+// emulator's USB board: usbredir_service stands in for the controller's interrupt. A read services
+// the connection first, so one OUT request larger than the stack's receive queue comes in over
+// several turns that each read, before any turn waits; every turn services again after it, to send
+// what the session queued. Unlike the Pico (boards/rp2040-pico/main.cpp), a change of interface
+// keeps the session (session_switch_link).
+struct UsbRedirPort {
+  static constexpr size_t kReadBytes = 256;
+  UsbLink& link;
+  int connection;           // the usb-redir peer's socket
+  int idle_wait_ms = 1000;  // the longest a wait sleeps when the stack sets no deadline
+  bool unplugged = false;   // the peer hung up (the device was unplugged): the board's main ends
 
-// One turn of the board's loop over usb-redir (usbredir_dcd.h): what the peer sent goes through
-// the stack to the session, and the answers back out, until nothing moves. The stack's receive
-// queue is smaller than a frame, so one large OUT request takes several rounds before the peer
-// has reason to send anything new. False once the peer has hung up.
-bool usb_link_turn(UsbLink& link, fw::Session& session);
+  size_t read(fw::Session& session, uint8_t* bytes, size_t capacity);
+  void wait(fw::Session& session);
+  // Eight shots a turn: the host program's turns cost system calls a board's do not.
+  void shot(fw::Session& session) { fw::session_poll(session, 8); }
+  void turn_done(fw::Session& session);
+};
 
 }  // namespace radbake::emulator

@@ -28,4 +28,19 @@ nlohmann::json BakeReport::to_json() const {
   return j;
 }
 
+BakeReport BakeReport::from_json(const nlohmann::json& report) {
+  BakeReport r;
+  report.at("scene").get_to(r.scene);
+  report.at("quality").get_to(r.quality);
+  const nlohmann::json& ff = report.at("form_factors");
+  ff.get_to(r.form_factors);
+  ff.at("quantisation").get_to(r.quantisation);
+  report.at("target").get_to(r.target);
+  report.at("solve").get_to(r.solve);
+  report.at("link").get_to(r.link);
+  report.at("display").get_to(r.display);
+  r.stages = StageLog::from_json(report);
+  return r;
+}
+
 }  // namespace radbake::bake

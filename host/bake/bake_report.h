@@ -33,6 +33,10 @@ struct BakeReport {
   // (a report of an older radbake): the solve then runs again and writes every section afresh.
   bool reuse_solve_of(const nlohmann::json& previous);
   nlohmann::json to_json() const;
+  // report.json read back, every section by the keys to_json writes (each section's to_json and
+  // from_json stand side by side in its stage's file): how the bench reads its points' bakes.
+  // Throws nlohmann::json::exception naming a key that is missing or of the wrong type.
+  static BakeReport from_json(const nlohmann::json& report);
 };
 
 }  // namespace radbake::bake

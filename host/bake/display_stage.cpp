@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <utility>
 
+#include "bake/json_keys.h"
 #include "display/vertex_radiosity.h"
 #include "export/scene_glb.h"
 #include "image/image.h"
@@ -107,6 +108,15 @@ void to_json(nlohmann::json& j, const DisplayReport& r) {
          {"patches_without_texel", r.patches_without_texel},
          {"shading", "smooth (vertex radiosity interpolated in each patch), edges dilated"},
          {"uv", "TEXCOORD_1 in scene.glb; origin top left, v down"}}}};
+}
+
+void from_json(const nlohmann::json& j, DisplayReport& r) {
+  j.at("files").get_to(r.files);
+  read_keys(j.at("tone_map"), "exposure", r.exposure, "text", r.tone_map_text);
+  read_keys(j.at("camera"), "source", r.camera_source, "value", r.camera);
+  read_keys(j.at("view"), "width", r.view_width, "height", r.view_height);
+  read_keys(j.at("lightmap"), "width", r.lightmap_width, "height", r.lightmap_height, "charts", r.charts, "texels_per_unit",
+            r.texels_per_unit, "patches_without_texel", r.patches_without_texel);
 }
 
 }  // namespace radbake::bake

@@ -35,6 +35,7 @@ struct DisplayReport {
   int patches_without_texel = 0;
 };
 void to_json(nlohmann::json& j, const DisplayReport& r);
+void from_json(const nlohmann::json& j, DisplayReport& r);  // throws nlohmann::json::exception
 
 // Writes into `dir` (a staging folder). Throws std::invalid_argument for a bad camera (unparseable,
 // inside a wall), std::runtime_error for a file that cannot be written.

@@ -3,6 +3,7 @@
 #include <chrono>
 #include <utility>
 
+#include "bake/json_keys.h"
 #include "bake/hex_text.h"
 #include "formfactor/cache.h"
 
@@ -72,19 +73,12 @@ void to_json(nlohmann::json& j, const FormFactorReport& r) {
 }
 
 void from_json(const nlohmann::json& j, FormFactorReport& r) {
-  j.at("method").get_to(r.method);
-  j.at("parameters").get_to(r.parameters);
+  read_keys(j, "method", r.method, "parameters", r.parameters, "rays", r.rays, "pairs", r.pairs, "max_reciprocity_error",
+            r.stats.max_reciprocity_error, "zero_fraction", r.stats.zero_fraction);
   r.key = std::stoull(j.at("key").get<std::string>(), nullptr, 16);
   const std::string cache = j.at("cache").get<std::string>();
   r.cache = cache == "hit" ? CacheOutcome::hit : cache == "miss" ? CacheOutcome::miss : CacheOutcome::off;
-  j.at("rays").get_to(r.rays);
-  j.at("pairs").get_to(r.pairs);
-  const nlohmann::json& rows = j.at("row_sum");
-  rows.at("min").get_to(r.stats.min_row_sum);
-  rows.at("mean").get_to(r.stats.mean_row_sum);
-  rows.at("max").get_to(r.stats.max_row_sum);
-  j.at("max_reciprocity_error").get_to(r.stats.max_reciprocity_error);
-  j.at("zero_fraction").get_to(r.stats.zero_fraction);
+  read_keys(j.at("row_sum"), "min", r.stats.min_row_sum, "mean", r.stats.mean_row_sum, "max", r.stats.max_row_sum);
 }
 
 CullReport cull_report(const CullResult& cull, const scene::Scene& scene) {
@@ -97,12 +91,21 @@ CullReport cull_report(const CullResult& cull, const scene::Scene& scene) {
 void to_json(nlohmann::json& j, const CullReport& r) {
   nlohmann::json surfaces = nlohmann::json::array();
   for (const CulledSurfaceReport& s : r.by_surface)
-    surfaces.push_back({{"surface", s.name}, {"patches", s.patches}, {"area", s.area}});
+    surfaces.push_back({{"surface", s.name}, {"index", s.surface}, {"patches", s.patches}, {"area", s.area}});
   j = {{"patches", r.patches},
        {"area", r.area},
        {"reason", "see no other patch: nothing can light them and nothing sees them"},
        {"by_surface", surfaces},
        {"column_flux", r.column_flux}};
+}
+
+void from_json(const nlohmann::json& j, CullReport& r) {
+  read_keys(j, "patches", r.patches, "area", r.area, "column_flux", r.column_flux);
+  r.by_surface.clear();
+  for (const nlohmann::json& s : j.at("by_surface")) {
+    CulledSurfaceReport& c = r.by_surface.emplace_back();
+    read_keys(s, "surface", c.name, "index", c.surface, "patches", c.patches, "area", c.area);
+  }
 }
 
 }  // namespace radbake::bake

@@ -87,8 +87,11 @@ struct CullReport {
   std::vector<CulledSurfaceReport> by_surface;
   double column_flux = 0;  // CullResult::culled_column_flux
 };
-// report.json's: by_surface names each surface by name, with the reason for the cull.
+// The one cull report, report.json's "scene"."culled" and `radbake formfactors`'s "culled": the
+// counts, the reason, and by_surface, each surface by name ("surface") and by its index in the
+// scene ("index", as patches.csv's surface column names it).
 void to_json(nlohmann::json& j, const CullReport& r);
+void from_json(const nlohmann::json& j, CullReport& r);  // throws nlohmann::json::exception
 CullReport cull_report(const CullResult& cull, const scene::Scene& scene);
 
 }  // namespace radbake::bake

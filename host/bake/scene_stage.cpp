@@ -2,6 +2,7 @@
 
 #include <stdexcept>
 
+#include "bake/json_keys.h"
 #include "formfactor/from_mesh.h"
 #include "scene/load_scene.h"
 #include "scene/units.h"
@@ -72,6 +73,20 @@ void to_json(nlohmann::json& j, const SceneReport& r) {
        {"surfaces_dropped", dropped},
        {"patches_solved", r.patches_solved}};
   if (r.culled) j["culled"] = *r.culled;
+}
+
+void from_json(const nlohmann::json& j, SceneReport& r) {
+  read_keys(j, "file", r.file, "surfaces", r.surfaces, "occluder_surfaces", r.occluder_surfaces, "occluder_faces",
+            r.occluder_faces, "patch_size", r.patch_size, "patches", r.patches, "channels", r.channels, "warnings", r.warnings,
+            "patches_solved", r.patches_solved);
+  read_keys(j.at("units"), "metres_per_unit", r.metres_per_unit, "source", r.units_source);
+  r.surfaces_dropped.clear();
+  for (const nlohmann::json& d : j.at("surfaces_dropped")) {
+    DroppedSurface& dropped = r.surfaces_dropped.emplace_back();
+    read_keys(d, "surface", dropped.surface, "reason", dropped.reason);
+  }
+  r.culled.reset();
+  if (j.contains("culled")) r.culled = j["culled"].get<CullReport>();
 }
 
 }  // namespace radbake::bake

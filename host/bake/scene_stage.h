@@ -54,6 +54,7 @@ struct SceneReport {
   std::optional<CullReport> culled;  // when this bake culled (not when it reused a solve)
 };
 void to_json(nlohmann::json& j, const SceneReport& r);
+void from_json(const nlohmann::json& j, SceneReport& r);  // throws nlohmann::json::exception
 
 SceneReport scene_report(const std::filesystem::path& file, const LoadedScene& loaded, const scene::PatchMesh& mesh,
                          double patch_size);

@@ -5,6 +5,7 @@
 #include <cstring>
 #include <utility>
 
+#include "bake/json_keys.h"
 #include "bake/hex_text.h"
 
 namespace radbake::bake {
@@ -79,6 +80,24 @@ SolveStageResult run_solve_stage(std::unique_ptr<ResidentTarget>& resident, cons
   return out;
 }
 
+void to_json(nlohmann::json& j, const InstructionsReport& r) {
+  j = {{"total", r.total},
+       {"per_shot_median", r.per_shot_median},
+       {"shots_counted", r.shots_counted},
+       {"ticks_per_instruction", r.ticks_per_instruction},
+       {"method", r.method}};
+}
+
+void from_json(const nlohmann::json& j, InstructionsReport& r) {
+  // A negative count would wrap silently in get<unsigned>: refused, naming it.
+  for (const char* count : {"total", "shots_counted"})
+    if (!j.at(count).is_number_unsigned())
+      throw nlohmann::json::type_error::create(
+          302, std::string("solve.instructions.") + count + " is " + j[count].dump() + ", not a count", nullptr);
+  read_keys(j, "total", r.total, "per_shot_median", r.per_shot_median, "shots_counted", r.shots_counted, "ticks_per_instruction",
+            r.ticks_per_instruction, "method", r.method);
+}
+
 void to_json(nlohmann::json& j, const SolveReport& r) {
   j = {{"shots", r.shots},
        {"stop", r.stop},
@@ -90,12 +109,9 @@ void to_json(nlohmann::json& j, const SolveReport& r) {
 }
 
 void from_json(const nlohmann::json& j, SolveReport& r) {
-  j.at("shots").get_to(r.shots);
-  j.at("stop").get_to(r.stop);
-  j.at("tolerance").get_to(r.tolerance);
-  j.at("unshot_fraction").get_to(r.unshot_fraction);
-  j.at("lost_energy_fraction").get_to(r.lost_energy_fraction);
-  j.at("saturations").get_to(r.saturations);
+  read_keys(j, "shots", r.shots, "stop", r.stop, "tolerance", r.tolerance, "unshot_fraction", r.unshot_fraction,
+            "lost_energy_fraction", r.lost_energy_fraction, "saturations", r.saturations);
+  r.instructions.reset();
   if (j.contains("instructions")) r.instructions = j["instructions"].get<InstructionsReport>();
 }
 

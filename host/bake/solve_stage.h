@@ -57,7 +57,10 @@ struct InstructionsReport {
   double ticks_per_instruction = 0;
   std::string method;
 };
-NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(InstructionsReport, total, per_shot_median, shots_counted, ticks_per_instruction, method)
+// By hand: reading back refuses a count that is not a whole number >= 0 (a negative one would
+// wrap), naming it; the bench reads its points' counts this way.
+void to_json(nlohmann::json& j, const InstructionsReport& r);
+void from_json(const nlohmann::json& j, InstructionsReport& r);  // throws nlohmann::json::exception
 
 struct SolveReport {
   std::uint32_t shots = 0;

@@ -32,4 +32,11 @@ nlohmann::json StageLog::to_json() const {
   return {{"stages", stages}, {"stages_ran", ran()}, {"stages_reused", reused()}};
 }
 
+StageLog StageLog::from_json(const nlohmann::json& report) {
+  StageLog log;
+  for (const nlohmann::json& e : report.at("stages"))
+    log.add(e.at("stage").get<std::string>(), e.at("ran").get<bool>(), e.at("seconds").get<double>(), e.value("note", ""));
+  return log;
+}
+
 }  // namespace radbake::bake

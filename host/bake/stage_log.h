@@ -23,6 +23,8 @@ struct StageLog {
   std::vector<std::string> reused() const;  // "stages_reused"
   // {"stages": [...], "stages_ran": [names], "stages_reused": [names]}, merged into the report.
   nlohmann::json to_json() const;
+  // From a report's "stages" (the names' lists follow from it); throws nlohmann::json::exception.
+  static StageLog from_json(const nlohmann::json& report);
 };
 
 }  // namespace radbake::bake

@@ -13,7 +13,6 @@ add_library(radbake_benchsweep STATIC
   pareto_plot.cpp
   view_difference.cpp
   reference_view.cpp
-  target_instructions.cpp
   view_comparison.cpp
 )
 target_include_directories(radbake_benchsweep PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)

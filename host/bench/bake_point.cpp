@@ -19,9 +19,14 @@ BakedPoint bake_point(const std::filesystem::path& radbake_exe, const std::files
                              log.string());
 
   BakedPoint point;
-  std::ifstream report(out_dir / "report.json");
-  if (!report) throw std::runtime_error((out_dir / "report.json").string() + ": missing after a successful bake");
-  point.report = nlohmann::json::parse(report);
+  const std::filesystem::path report_path = out_dir / "report.json";
+  std::ifstream report(report_path);
+  if (!report) throw std::runtime_error(report_path.string() + ": missing after a successful bake");
+  try {
+    point.report = bake::BakeReport::from_json(nlohmann::json::parse(report));
+  } catch (const nlohmann::json::exception& e) {
+    throw std::runtime_error(report_path.string() + ": not a report this radbake reads: " + e.what());
+  }
   point.field = read_patch_field(out_dir / "patches.csv");
   point.peak_rss_kib = run.peak_rss_kib;
   return point;

@@ -5,8 +5,8 @@
 #include <optional>
 #include <string>
 
+#include "bake/solve_stage.h"
 #include "bench/field_error.h"
-#include "bench/target_instructions.h"
 #include "bench/view_difference.h"
 
 namespace radbake::bench {
@@ -29,9 +29,9 @@ struct BenchRow {
   long peak_rss_kib = 0;         // peak resident memory of the process that did the point
   std::string rss_scope;         // "point": a child process of its own; "bench": the bench process so far
   FieldError error;
-  std::optional<ViewDifference> view;              // against the reference's view; absent when the point has none
-  std::optional<TargetInstructions> instructions;  // when the target counted them
-  bool on_front = false;                           // on the Pareto front of solution seconds against trade_error()
+  std::optional<ViewDifference> view;                    // against the reference's view; absent when the point has none
+  std::optional<bake::InstructionsReport> instructions;  // when the target counted them (report.json's solve.instructions)
+  bool on_front = false;                                 // on the Pareto front of solution seconds against trade_error()
 
   // The error the front and the plot are drawn on: the view's RMS, what a user sees, which (unlike
   // the per-patch RMS, whose nearest-centroid resampling swings with how a point's patch edges fall

@@ -5,11 +5,9 @@
 #include <utility>
 
 #include "bake/form_factor_stage.h"
+#include "bake/scene_stage.h"
 #include "bake/solve_problem.h"
-#include "formfactor/from_mesh.h"
 #include "reference/reference_solver.h"
-#include "scene/load_scene.h"
-#include "scene/mesher.h"
 
 namespace radbake::bench {
 
@@ -18,19 +16,22 @@ using Clock = std::chrono::steady_clock;
 double seconds_since(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
 }  // namespace
 
-double scene_extent(const std::filesystem::path& scene) { return scene::load_scene(scene).scene.extent(); }
+double scene_extent(const std::filesystem::path& scene) { return bake::run_load_stage(scene, "").scene.extent(); }
 
 DoubleSolve solve_in_double(const std::filesystem::path& scene_path, const DoubleSolveSpec& spec) {
   DoubleSolve out;
   auto start = Clock::now();
-  scene::LoadResult loaded = scene::load_scene(scene_path);
+  // The bake's stages (bake/scene_stage.h, bake/form_factor_stage.h) up to the solve, so the
+  // reference is the scene a bake would solve.
+  bake::LoadedScene loaded = bake::run_load_stage(scene_path, "");
   const scene::Scene& scene = loaded.scene;
   out.extent = scene.extent();
   out.seconds.load = seconds_since(start);
 
   start = Clock::now();
-  scene::PatchMesh mesh = scene::mesh_scene(scene, {spec.patch_size});
-  const FormFactorScene ff_scene = form_factor_scene(mesh);
+  bake::MeshedScene meshed = bake::run_mesh_stage(scene_path, scene, spec.patch_size);
+  scene::PatchMesh& mesh = meshed.mesh;
+  const FormFactorScene& ff_scene = meshed.form_factor_scene;
   out.seconds.mesh = seconds_since(start);
 
   // The bake's form-factor stage, without its cache (the bench times every point's form factors,

@@ -31,15 +31,9 @@ ViewDifference ViewComparison::compare(const image::LinearImage& view, const ren
   return d;
 }
 
-ViewDifference ViewComparison::compare_baked(const std::filesystem::path& dir, const nlohmann::json& report) {
-  std::string camera_text;
-  try {
-    camera_text = report.at("display").at("camera").at("value").get<std::string>();
-  } catch (const nlohmann::json::exception&) {
-    throw std::runtime_error((dir / "report.json").string() + ": no display.camera.value (the view's camera)");
-  }
+ViewDifference ViewComparison::compare_baked(const std::filesystem::path& dir, const bake::DisplayReport& display) {
   const image::LinearImage view = image::read_exr(dir / "view.exr");
-  return compare(view, render::parse_camera(camera_text), dir);
+  return compare(view, render::parse_camera(display.camera), dir);
 }
 
 }  // namespace radbake::bench

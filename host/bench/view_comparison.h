@@ -7,8 +7,7 @@
 #include <map>
 #include <string>
 
-#include <nlohmann/json.hpp>
-
+#include "bake/display_stage.h"
 #include "bench/double_solve.h"
 #include "bench/reference_view.h"
 #include "bench/view_difference.h"
@@ -24,9 +23,9 @@ class ViewComparison {
   // which depends on the scene's bounds only, so it is the same on every mesh).
   render::ViewCamera default_camera() const;
 
-  // A baked point: its dir/view.exr against the reference from the camera and size its report
-  // names (display.camera.value, display.view). Throws std::runtime_error naming the file or key.
-  ViewDifference compare_baked(const std::filesystem::path& dir, const nlohmann::json& report);
+  // A baked point: its dir/view.exr against the reference from the camera its report's display
+  // section names (the size is the view's own). Throws what reading the image or the camera throws.
+  ViewDifference compare_baked(const std::filesystem::path& dir, const bake::DisplayReport& display);
 
   // A view rendered in the bench (the double solve's) from `camera`.
   ViewDifference compare(const image::LinearImage& view, const render::ViewCamera& camera, const std::filesystem::path& dir);

@@ -15,6 +15,7 @@
 #include <utility>
 #include <vector>
 
+#include "bake/bake_report.h"
 #include "bake/display_stage.h"
 #include "bake/quality.h"
 #include "bench/bake_point.h"
@@ -25,7 +26,6 @@
 #include "bench/pareto_plot.h"
 #include "bench/reference_view.h"
 #include "bench/sweep.h"
-#include "bench/target_instructions.h"
 #include "bench/view_comparison.h"
 #include "commands.h"
 #include "io/atomic_file.h"
@@ -50,11 +50,11 @@ long own_peak_rss_kib() {
   return usage.ru_maxrss;
 }
 
-bench::StageSeconds stage_seconds(const nlohmann::json& report) {
+bench::StageSeconds stage_seconds(const bake::StageLog& stages) {
   bench::StageSeconds s;
-  for (const nlohmann::json& stage : report.at("stages")) {
-    const std::string name = stage.at("stage");
-    const double t = stage.at("seconds");
+  for (const bake::StageEntry& stage : stages.entries) {
+    const std::string& name = stage.stage;
+    const double t = stage.seconds;
     if (name == "load") s.load = t;
     else if (name == "mesh") s.mesh = t;
     else if (name == "form_factors") s.form_factors = t;
@@ -85,7 +85,7 @@ struct MeasuredPoint {
   BenchRow row;  // all but the errors
   bench::PatchField field;
   fs::path dir;                                  // the point's folder
-  std::optional<nlohmann::json> report;          // a baked point's report.json
+  std::optional<bake::BakeReport> report;        // a baked point's report.json
   std::optional<bench::DoubleSolve> in_process;  // the double solve's mesh and radiosity, for its view
 };
 
@@ -116,16 +116,16 @@ MeasuredPoint baked_point(const bench::SweepPoint& p, const fs::path& scene, dou
   fs::remove_all(dir);  // a bake into a folder holding an earlier one would reuse its stages (the stage rule)
   bench::BakedPoint baked = bench::bake_point(fs::read_symlink("/proc/self/exe"), scene, args, dir,
                                               points_dir / (p.name + ".log"));
-  const nlohmann::json& r = baked.report;
+  const bake::BakeReport& r = baked.report;
   MeasuredPoint m{row_of(p), std::move(baked.field), dir, r, std::nullopt};
-  m.row.patches = r.at("scene").at("patches");
-  m.row.seconds = stage_seconds(r);
-  m.row.shots = r.at("solve").at("shots");
-  m.row.stop = r.at("solve").at("stop");
-  m.row.link_bytes = r.at("link").at("bytes_sent");
+  m.row.patches = static_cast<int>(r.scene.patches);
+  m.row.seconds = stage_seconds(r.stages);
+  m.row.shots = r.solve.shots;
+  m.row.stop = r.solve.stop;
+  m.row.link_bytes = r.link.bytes_sent;
   m.row.peak_rss_kib = baked.peak_rss_kib;
   m.row.rss_scope = "point";
-  m.row.instructions = bench::read_target_instructions(r);
+  m.row.instructions = r.solve.instructions;
   return m;
 }
 
@@ -134,7 +134,7 @@ MeasuredPoint baked_point(const bench::SweepPoint& p, const fs::path& scene, dou
 BenchRow compared(MeasuredPoint& m, const bench::PatchField& reference, bench::ViewComparison& views) {
   m.row.error = bench::field_error(m.field, reference);
   if (m.report) {
-    m.row.view = views.compare_baked(m.dir, *m.report);
+    m.row.view = views.compare_baked(m.dir, m.report->display);
   } else {
     const render::ViewCamera camera = views.default_camera();
     const bake::DisplayOptions display;

@@ -10,16 +10,13 @@
 #include <string>
 
 #include "bake/form_factor_stage.h"
+#include "bake/scene_stage.h"
 #include "commands.h"
 #include "formfactor/cull.h"
-#include "formfactor/from_mesh.h"
 #include "formfactor/method.h"
 #include "io/atomic_file.h"
 #include "io/missing_folders.h"
 #include "progress.h"
-#include "scene/load_scene.h"
-#include "scene/mesher.h"
-#include "scene/units.h"
 
 namespace radbake::cli {
 namespace {
@@ -57,23 +54,14 @@ void write_outputs(const FormFactorsOptions& o, const scene::PatchMesh& mesh, co
   });
 }
 
-// The command's own report, older than report.json's: culled surfaces are listed as "surfaces", each
-// with its index and name (report.json's "by_surface" names them only), and without the reason.
-nlohmann::json culled_json(const bake::CullReport& cull) {
-  nlohmann::json surfaces = nlohmann::json::array();
-  for (const bake::CulledSurfaceReport& c : cull.by_surface)
-    surfaces.push_back({{"surface", c.surface}, {"name", c.name}, {"patches", c.patches}, {"area", c.area}});
-  return {{"patches", cull.patches}, {"area", cull.area}, {"column_flux", cull.column_flux}, {"surfaces", surfaces}};
-}
-
 int run_formfactors(const FormFactorsOptions& o) {
-  scene::LoadOptions load;
-  if (!o.units.empty()) load.metres_per_unit = scene::parse_units(o.units);
-  const scene::LoadResult loaded = scene::load_scene(o.scene, load);
+  // The bake's own load and mesh stages, so the matrix is the one a bake of the scene would solve.
+  const bake::LoadedScene loaded = bake::run_load_stage(o.scene, o.units);
   if (!o.json && !o.quiet)
-    for (const auto& d : loaded.warnings) std::fprintf(stderr, "%s\n", scene::to_string(d).c_str());
-  const scene::PatchMesh mesh = scene::mesh_scene(loaded.scene, {o.patch_size});
-  const FormFactorScene s = form_factor_scene(mesh);
+    for (const std::string& w : loaded.warnings) std::fprintf(stderr, "%s\n", w.c_str());
+  const bake::MeshedScene meshed = bake::run_mesh_stage(o.scene, loaded.scene, o.patch_size);
+  const scene::PatchMesh& mesh = meshed.mesh;
+  const FormFactorScene& s = meshed.form_factor_scene;
 
   Progress progress("form factors", o.quiet || o.json);
   const bake::FormFactorStageResult ff = bake::run_form_factor_stage(
@@ -98,7 +86,7 @@ int run_formfactors(const FormFactorsOptions& o) {
                  {"occluder_faces", s.occluders.size()},
                  {"seconds", ff.seconds},
                  {"cache", bake::to_string(ff.cache)},
-                 {"culled", culled_json(culled)},
+                 {"culled", culled},
                  {"out", o.out}});
   if (o.json) std::printf("%s\n", report.dump(2).c_str());
   else

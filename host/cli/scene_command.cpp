@@ -5,10 +5,9 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "bake/scene_stage.h"
 #include "commands.h"
-#include "scene/load_scene.h"
 #include "scene/mesher.h"
-#include "scene/units.h"
 
 namespace radbake::cli {
 namespace {
@@ -21,13 +20,12 @@ struct SceneOptions {
 };
 
 int run_scene(const SceneOptions& o) {
-  scene::LoadOptions load;
-  if (!o.units.empty()) load.metres_per_unit = scene::parse_units(o.units);
-  const scene::LoadResult loaded = scene::load_scene(o.path, load);
+  // The bake's load stage; the mesher itself, not the mesh stage, since this command also describes
+  // a scene the bake refuses (one with nothing that reflects or emits).
+  const bake::LoadedScene loaded = bake::run_load_stage(o.path, o.units);
   const scene::PatchMesh mesh = scene::mesh_scene(loaded.scene, {o.patch_size});
   if (o.json) {
-    nlohmann::json diagnostics = nlohmann::json::array();
-    for (const auto& d : loaded.warnings) diagnostics.push_back(scene::to_string(d));
+    const nlohmann::json diagnostics = loaded.warnings;
     const nlohmann::json out{{"file", o.path},
                              {"metres_per_unit", loaded.scene.metres_per_unit},
                              {"materials", loaded.scene.materials.size()},
@@ -40,7 +38,7 @@ int run_scene(const SceneOptions& o) {
     std::printf("%s\n", out.dump(2).c_str());
     return 0;
   }
-  for (const auto& d : loaded.warnings) std::fprintf(stderr, "%s\n", scene::to_string(d).c_str());
+  for (const std::string& w : loaded.warnings) std::fprintf(stderr, "%s\n", w.c_str());
   std::printf("%s: %zu surfaces (%zu only occlude), %zu materials, %g m per unit\n", o.path.c_str(), loaded.scene.surfaces.size(),
               mesh.occluder_surfaces.size(), loaded.scene.materials.size(), loaded.scene.metres_per_unit);
   std::printf("patch size %g: %zu patches, %d channel%s\n", mesh.patch_size, mesh.patches.size(), mesh.channel_count(),

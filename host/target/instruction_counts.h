@@ -1,4 +1,4 @@
-// What a QEMU image prints over semihosting when asked to count (boards/qemu-common/main.cpp),
+// What a QEMU image prints over semihosting when asked to count (boards/cortex-m-common/main.cpp),
 // turned into instructions. Under -icount the virtual clock advances 2^shift ns per instruction,
 // so SysTick's ticks over a window are the window's instructions times a ratio r that the boot
 // calibration measures, give or take one tick for where in a tick the window starts. With r above

@@ -20,7 +20,7 @@
 namespace radbake {
 namespace {
 
-// Where boards/qemu-common/boot_parameters.h says the image reads its boot parameters.
+// Where boards/cortex-m-common/boot_parameters.h says the image reads its boot parameters.
 constexpr unsigned kBootParametersAddress = 0x20000000u;
 
 [[noreturn]] void fail(TransportError::Kind kind, const std::string& target, const std::string& what) {

@@ -33,7 +33,7 @@ struct QemuBoard {
 // The -icount shift instructions are counted at: 2^8 ns per instruction gives SysTick 12.8 ticks
 // per instruction on the M3 (50 MHz) and 4.096 on the M0 (16 MHz), above the 2 that makes each
 // window's rounding exact (target/instruction_counts.h), with a 10^6-instruction calibration loop
-// still inside the 24-bit counter (boards/qemu-common/main.cpp).
+// still inside the 24-bit counter (boards/cortex-m-common/main.cpp).
 constexpr int kCountingIcountShift = 8;
 
 // SysTick ticks per instruction on `board` under -icount shift=`shift`: its core clock × 2^shift ns.
@@ -52,7 +52,7 @@ struct QemuOptions {
   std::string qemu = "qemu-system-arm";  // found on PATH unless a path
   std::string image;                     // empty: qemu_image_path(board)
   // Count instructions: -icount shift=N,sleep=off, so the virtual clock advances 2^N ns per
-  // instruction and the board's SysTick counts them (boards/qemu-common/instruction_counter.h).
+  // instruction and the board's SysTick counts them (boards/cortex-m-common/instruction_counter.h).
   std::optional<int> icount_shift;
   // Where the image's semihosting output (the counters) goes; empty: no semihosting, and the
   // image is told not to use it.

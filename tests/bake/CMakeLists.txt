@@ -1,5 +1,5 @@
 # The bake end to end (host/bake): its own binary, since each test runs the emulator board.
-add_executable(radbake_bake_tests baker_test.cpp form_factor_stage_test.cpp ${CMAKE_CURRENT_SOURCE_DIR}/../scene/temp_dir.cpp)
+add_executable(radbake_bake_tests baker_test.cpp form_factor_stage_test.cpp bake_report_test.cpp ${CMAKE_CURRENT_SOURCE_DIR}/../scene/temp_dir.cpp)
 target_include_directories(radbake_bake_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../scene ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(radbake_bake_tests PRIVATE radbake_bake GTest::gtest_main)
 target_compile_definitions(radbake_bake_tests PRIVATE RADBAKE_SHARED_SCENES="${RADBAKE_SHARED_SCENES}"

@@ -108,7 +108,13 @@ TEST(Bake, WritesTheTablesAndMatchesTheInProcessFirmwareBitForBit) {
   }
   EXPECT_EQ(rows, mesh.patches.size());
   EXPECT_GT(lit_rows, 0u);
-  EXPECT_TRUE(std::filesystem::exists(o.out / "report.json"));
+
+  // report.json is the report, and reads back (as the bench reads it) to the same report.
+  std::ifstream report_file(o.out / "report.json");
+  ASSERT_TRUE(report_file.good());
+  const nlohmann::json written = nlohmann::json::parse(report_file);
+  EXPECT_EQ(written, r.report.to_json());
+  EXPECT_EQ(BakeReport::from_json(written).to_json(), written);
 }
 
 TEST(Bake, AViewChangeRunsOnlyTheDisplay) {

@@ -11,6 +11,7 @@
 #include <cstdlib>
 #include <fstream>
 #include <map>
+#include <optional>
 #include <sstream>
 
 #include <gtest/gtest.h>
@@ -100,9 +101,12 @@ nlohmann::json checked_instructions(const BakeResult& r, const std::string& boar
   EXPECT_EQ(keys, (std::vector<std::string>{"method", "per_shot_median", "shots_counted", "ticks_per_instruction", "total"}));
   EXPECT_TRUE(n["total"].is_number_unsigned() && n["shots_counted"].is_number_unsigned()) << n.dump();
   EXPECT_EQ(n["shots_counted"].get<std::uint32_t>(), solve["shots"].get<std::uint32_t>());
-  // What the bench reads: DIR/report.json says the same.
+  // What the bench reads: DIR/report.json says the same, and reads back (BakeReport::from_json) to it.
   std::ifstream file(r.out / "report.json");
-  EXPECT_EQ(nlohmann::json::parse(file)["solve"]["instructions"], n);
+  const nlohmann::json written = nlohmann::json::parse(file);
+  EXPECT_EQ(written["solve"]["instructions"], n);
+  const std::optional<InstructionsReport> read = BakeReport::from_json(written).solve.instructions;
+  EXPECT_TRUE(read.has_value() && nlohmann::json(*read) == n);
   EXPECT_EQ(n["method"], "QEMU -icount shift=8, SysTick");
   // SysTick at the board's core clock: 12.8 ticks an instruction on the M3, 4.096 on the M0.
   const double ratio = ticks_per_instruction(*find_qemu_board(board), 8);

@@ -75,5 +75,27 @@ TEST(FormFactorStage, ReportsUnderReportJsonsKeys) {
   EXPECT_EQ(culled.size(), 5u);
 }
 
+// One cull report for the bake's report.json and `radbake formfactors --json`: each surface by its
+// name and by its index in the scene.
+TEST(CullReport, NamesEachCulledSurfaceByNameAndIndex) {
+  const SmallBox box;
+  CullResult cull;
+  cull.culled = {4, 5, 9};
+  cull.culled_area = 0.75;
+  cull.culled_column_flux = 0.125;
+  cull.culled_by_surface = {{1, 2, 0.5}, {3, 1, 0.25}};
+  const nlohmann::json j = cull_report(cull, box.loaded.scene);
+  EXPECT_EQ(j["patches"], 3);
+  EXPECT_EQ(j["area"], 0.75);
+  EXPECT_EQ(j["column_flux"], 0.125);
+  ASSERT_EQ(j["by_surface"].size(), 2u);
+  const nlohmann::json& second = j["by_surface"][1];
+  EXPECT_EQ(second["surface"], box.loaded.scene.surfaces.at(3).name);
+  EXPECT_EQ(second["index"], 3);
+  EXPECT_EQ(second["patches"], 1);
+  EXPECT_EQ(second["area"], 0.25);
+  EXPECT_EQ(second.size(), 4u);
+}
+
 }  // namespace
 }  // namespace radbake::bake

@@ -6,7 +6,6 @@ add_executable(radbake_benchsweep_tests
   patch_field_test.cpp
   view_difference_test.cpp
   reference_view_test.cpp
-  target_instructions_test.cpp
 )
 target_link_libraries(radbake_benchsweep_tests PRIVATE radbake_benchsweep radbake_render GTest::gtest_main)
 target_compile_definitions(radbake_benchsweep_tests PRIVATE RADBAKE_PROJECT_SCENES="${PROJECT_SOURCE_DIR}/scenes")

@@ -30,7 +30,7 @@ std::vector<BenchRow> two_rows() {
   a.rss_scope = "point";
   a.error = {0.01, 0.02, 0.03, 0.5};
   a.view = ViewDifference{0.04, 0.2, 1000};
-  a.instructions = TargetInstructions{123456789, 1234.5, 900, 1, "icount"};
+  a.instructions = bake::InstructionsReport{123456789, 1234.5, 900, 1, "icount"};
   a.on_front = true;
   BenchRow b;
   b.name = "odd, name";

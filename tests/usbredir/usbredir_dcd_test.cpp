@@ -13,6 +13,7 @@
 #include "radbake/protocol/frame.h"
 #include "radbake/protocol/hid_report.h"
 #include "radbake/protocol/messages.h"
+#include "board/board_loop.h"
 #include "radbake/usb_identity.h"
 #include "session/session.h"
 #include "transport/hid_reports.h"
@@ -41,8 +42,18 @@ constexpr std::uint8_t kInDevice = 0x80, kOutDevice = 0x00, kOutEndpoint = 0x02;
 using usb_test::hello_frame;
 using usb_test::hello_replies;
 
-// The board: the stack on the usb-redir controller driver, the session behind it (as
-// boards/emulator/main.cpp runs them), and the guest on the socketpair's other end.
+// The board's port with its waits counted: a turn that waits is one that found nothing to read.
+struct CountingPort : emulator::UsbRedirPort {
+  int waits = 0;
+  void wait(fw::Session& s) {
+    ++waits;
+    UsbRedirPort::wait(s);
+  }
+};
+
+// The board: the stack on the usb-redir controller driver, the session behind it, run by the
+// boards' loop (as boards/emulator/main.cpp runs them, but never sleeping: the guest is in this
+// thread), and the guest on the socketpair's other end.
 class UsbredirDevice : public ::testing::Test {
  protected:
   alignas(8) std::uint8_t arena[4096];
@@ -52,11 +63,19 @@ class UsbredirDevice : public ::testing::Test {
   fw::Session session;
   emulator::UsbLink link;
   int fds[2] = {-1, -1};
+  CountingPort port{{link, -1, 0}};
   std::unique_ptr<Guest> guest;
+
+  // One turn of the board's loop; the peer must still be there.
+  void turn() {
+    fw::board_loop_turn(session, port);
+    ASSERT_FALSE(port.unplugged) << "the board saw the guest hang up";
+  }
 
   void SetUp() override {
     ASSERT_EQ(::socketpair(AF_UNIX, SOCK_STREAM, 0, fds), 0);
     emulator::usbredir_attach(fds[0]);
+    port.connection = fds[0];
     usb::usbd_init(kIdentity);
     const fw::SessionIdentity id{"usbredir", 0, 1, 0, 0xB11D, protocol::LinkKind::usb_bulk, kSessionId};
     fw::session_init(session, id, {arena, sizeof arena, receive, scratch, answer_buffer, kPayload},
@@ -78,7 +97,7 @@ class UsbredirDevice : public ::testing::Test {
     for (int round = 0; round < 2000 && quiet < quiet_rounds_needed; ++round) {
       const auto before = progress();
       guest->exchange();
-      ASSERT_TRUE(emulator::usb_link_turn(link, session));
+      turn();
       guest->exchange();
       if (emulator::usbredir_wait_ms() >= 0) std::this_thread::sleep_for(std::chrono::milliseconds(1));
       quiet = progress() == before ? quiet + 1 : 0;
@@ -191,9 +210,10 @@ TEST_F(UsbredirDevice, AHelloOnBulkOutGetsItsReplyOnBulkIn) {
   EXPECT_EQ(replies[0].max_payload, kPayload);
 }
 
-// Only the guest's request is on the wire: one turn of the board's loop must take all of it, though
-// the stack's receive queue holds a fraction, or the board would sleep on the socket mid-frame.
-TEST_F(UsbredirDevice, AnOutRequestLargerThanTheReceiveQueueGoesInInOneTurn) {
+// Only the guest's request is on the wire: the board's loop must take all of it before it first
+// waits, though the stack's receive queue holds a fraction, or the board would sleep on the socket
+// mid-frame.
+TEST_F(UsbredirDevice, AnOutRequestLargerThanTheReceiveQueueGoesInBeforeTheBoardWaits) {
   enumerate();
   Bytes burst;
   for (std::uint16_t sequence = 1; burst.size() <= 2 * usb::config::kRxQueueBytes; ++sequence) {
@@ -202,7 +222,9 @@ TEST_F(UsbredirDevice, AnOutRequestLargerThanTheReceiveQueueGoesInInOneTurn) {
   }
   const std::uint64_t out = guest->bulk_out(usb::config::kBulkOut, burst);
   guest->exchange();
-  ASSERT_TRUE(emulator::usb_link_turn(link, session));
+  port.waits = 0;
+  for (int k = 0; k < 1000 && port.waits == 0; ++k) turn();
+  ASSERT_EQ(port.waits, 1);
   guest->exchange();
   const DataAnswer sent = answer_to(out);
   EXPECT_EQ(sent.status, usb_redir_success);

@@ -1,4 +1,4 @@
-// What every QEMU board provides to the common main loop (qemu-common/main.cpp): its link (a
+// What every QEMU board provides to the common main loop (cortex-m-common/main.cpp): its link (a
 // UART, polled) and its bring-up. The constants that describe a board (name, arena, payload)
 // are in the board folder's board.h.
 #pragma once
