@@ -13,7 +13,6 @@ add_library(radbake_benchsweep STATIC
   pareto_plot.cpp
   view_difference.cpp
   reference_view.cpp
-  target_instructions.cpp
   view_comparison.cpp
 )
 radbake_host_include_root(radbake_benchsweep bench)
