@@ -1,9 +1,9 @@
 find_package(benchmark REQUIRED)
 
 # Speed and convergence figures live here, never in timed tests.
-add_executable(radbake_bench main.cpp solver_bench.cpp link_bench.cpp formfactor_bench.cpp bake_bench.cpp)
+add_executable(radbake_bench main.cpp solver_bench.cpp link_bench.cpp formfactor_bench.cpp bake_bench.cpp noisy_link_bench.cpp ${PROJECT_SOURCE_DIR}/tests/support/byte_fault_transport.cpp)
 target_link_libraries(radbake_bench PRIVATE radbake_bake radbake_host radbake_formfactor benchmark::benchmark)
-target_include_directories(radbake_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(radbake_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/tests)
 radbake_warnings(radbake_bench)
 # The form-factor benchmarks measure Embree's raw packet rate through the ray caster's own scene
 # (formfactor/raycast/occlusion_scene.h, whose header includes Embree's), on the project's Cornell box.

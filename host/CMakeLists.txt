@@ -23,6 +23,8 @@ add_library(radbake_host STATIC
   target/child_process.cpp
   target/emulator_transport.cpp
   target/target_link.cpp
+  target/retransmit_timer.cpp
+  target/link_damage.cpp
   target/remote_solve.cpp
   target/qemu_target.cpp
   target/instruction_counts.cpp

@@ -12,6 +12,8 @@ add_executable(radbake_tests
   host/energy_balance_test.cpp
   host/remote_solve_test.cpp
   host/target_link_test.cpp
+  host/noisy_link_test.cpp
+  host/link_adaptation_test.cpp
   host/missing_folders_test.cpp
   formfactor/cache_test.cpp
   protocol/hid_report_test.cpp
@@ -19,6 +21,7 @@ add_executable(radbake_tests
   boards/udev_rules_test.cpp
   support/fixed_error_bound.cpp
   support/faulty_transport.cpp
+  support/byte_fault_transport.cpp
 )
 target_link_libraries(radbake_tests PRIVATE radbake_host radbake_formfactor radbake_board_loop GTest::gtest_main)
 target_include_directories(radbake_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

@@ -1,5 +1,6 @@
 #include "target/remote_solve.h"
 
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <thread>
@@ -64,11 +65,29 @@ void RemoteScene::update_materials(const QuantisedScene& scene) {
   send_patches();
 }
 
+// Whether an out_of_order refusal of the run at `at` says that the target took one of the runs
+// abandoned there (PayloadShrunk: each may or may not have been acted on, its answer lost), and
+// which: the entries it held. The target's `value` is where it expects the next run; `detail`
+// names the field it checked (the index of the run, or of the column when a run completed it).
+std::optional<std::uint16_t> RemoteScene::taken_abandoned(const TargetError& e, std::uint16_t at, std::uint16_t column,
+                                                          const std::vector<std::uint16_t>& abandoned) const {
+  if (e.reply().code != protocol::ErrorCode::out_of_order) return std::nullopt;
+  for (const std::uint16_t count : abandoned) {
+    const std::uint32_t end = std::uint32_t{at} + count;
+    const bool completes_column = column != protocol::kNoPatch && end == scene_->patch_count;
+    if (completes_column ? (e.reply().detail == column && e.reply().value == column + 1u)
+                         : (e.reply().detail == at && e.reply().value == end))
+      return count;
+  }
+  return std::nullopt;
+}
+
 void RemoteScene::send_patches() {
   const QuantisedScene& q = *scene_;
   const std::uint8_t channels = q.channel_count;
-  const std::uint16_t per_run = protocol::patches_per_payload(link_.target().max_payload, channels);
-  for (std::uint32_t first = 0; first < q.patch_count; first += per_run) {
+  std::vector<std::uint16_t> abandoned;  // runs from `first` given up on since the last answer
+  for (std::uint32_t first = 0; first < q.patch_count;) {
+    const std::uint16_t per_run = protocol::patches_per_payload(link_.payload_budget(), channels);
     const auto count = static_cast<std::uint16_t>(std::min<std::uint32_t>(per_run, q.patch_count - first));
     std::vector<std::uint8_t> payload(4 + count * protocol::patch_record_bytes(channels));
     protocol::WireWriter w(payload.data(), payload.size());
@@ -79,7 +98,18 @@ void RemoteScene::send_patches() {
       for (std::uint8_t c = 0; c < channels; ++c) w.u16(q.reflectance[i * channels + c]);
       for (std::uint8_t c = 0; c < channels; ++c) w.u32(q.emission[i * channels + c]);
     }
-    link_.request(MessageType::patches, payload);
+    try {
+      link_.request(MessageType::patches, payload, payload.size());
+      first += count;
+    } catch (const PayloadShrunk&) {
+      abandoned.push_back(count);  // again from `first`, smaller (from 0 the target always starts over)
+      continue;
+    } catch (const TargetError& e) {
+      const auto taken = taken_abandoned(e, static_cast<std::uint16_t>(first), protocol::kNoPatch, abandoned);
+      if (!taken) throw;
+      first += *taken;
+    }
+    abandoned.clear();
   }
 }
 
@@ -89,7 +119,7 @@ std::vector<std::uint8_t> RemoteScene::column_run_payload(std::uint16_t column, 
                                                           std::uint16_t* count) const {
   const QuantisedScene& q = *scene_;
   const FormFactorColumn f = q.column(column);
-  const std::uint16_t max_payload = link_.target().max_payload;
+  const std::uint16_t max_payload = link_.payload_budget();
   const auto remaining = static_cast<std::uint16_t>(q.patch_count - offset);
   protocol::ColumnRun run{column, f.shift, false, offset, std::min(protocol::mantissas_per_payload(max_payload), remaining)};
   std::vector<std::uint8_t> payload(max_payload);
@@ -115,17 +145,37 @@ std::vector<std::uint8_t> RemoteScene::column_run_payload(std::uint16_t column, 
   return payload;
 }
 
-Answer RemoteScene::send_column_run(std::uint16_t column, std::uint16_t offset) {
+// Streaming: a run given up on for a smaller one is followed by STATUS, whose counts say what the
+// target holds, so the next run starts where it must.
+protocol::StatusReply RemoteScene::send_column_run(std::uint16_t column, std::uint16_t offset) {
   std::uint16_t count = 0;
-  return link_.request(MessageType::column, column_run_payload(column, offset, &count));
+  try {
+    const std::vector<std::uint8_t> payload = column_run_payload(column, offset, &count);
+    return status_of(link_.request(MessageType::column, payload, payload.size()));
+  } catch (const PayloadShrunk&) {
+    return status_of(link_.request(MessageType::status, {}));
+  }
 }
 
 // Resident: run after run, each starting where the target's count of the column will be.
 void RemoteScene::send_column(std::uint16_t column) {
+  std::vector<std::uint16_t> abandoned;  // runs from `offset` given up on since the last answer
   for (std::uint32_t offset = 0; offset < scene_->patch_count;) {
     std::uint16_t count = 0;
-    link_.request(MessageType::column, column_run_payload(column, static_cast<std::uint16_t>(offset), &count));
-    offset += count;  // at least one: a payload holds a record or a mantissa
+    const auto at = static_cast<std::uint16_t>(offset);
+    try {
+      const std::vector<std::uint8_t> payload = column_run_payload(column, at, &count);
+      link_.request(MessageType::column, payload, payload.size());
+      offset += count;  // at least one: a payload holds a record or a mantissa
+    } catch (const PayloadShrunk&) {
+      abandoned.push_back(count);
+      continue;
+    } catch (const TargetError& e) {
+      const auto taken = taken_abandoned(e, at, column, abandoned);
+      if (!taken) throw;
+      offset += *taken;
+    }
+    abandoned.clear();
   }
 }
 
@@ -143,10 +193,10 @@ FixedSolveResult RemoteScene::solve(const RemoteSolveOptions& options) {
   // repeated frame never confuses the two sides.
   while (status.state == protocol::TargetState::need_column || status.state == protocol::TargetState::solving) {
     if (mode_ == SolveMode::streaming && status.shooter_received < n) {
-      status = status_of(send_column_run(status.shooter, status.shooter_received));
+      status = send_column_run(status.shooter, status.shooter_received);
     } else if (mode_ == SolveMode::streaming && status.following != protocol::kNoPatch && status.following_received < n) {
       ++runs_sent_ahead_;
-      status = status_of(send_column_run(status.following, status.following_received));  // ahead of need
+      status = send_column_run(status.following, status.following_received);  // ahead of need
     } else {
       if (mode_ == SolveMode::resident) std::this_thread::sleep_for(options.poll_interval);
       status = status_of(link_.request(MessageType::status, {}));
@@ -178,13 +228,18 @@ FixedSolveResult RemoteScene::solve(const RemoteSolveOptions& options) {
 std::vector<std::uint32_t> RemoteScene::read_results() {
   const QuantisedScene& q = *scene_;
   const std::uint8_t channels = q.channel_count;
-  const std::uint16_t per_run = protocol::results_per_payload(link_.target().max_payload, channels);
   std::vector<std::uint32_t> values;
   values.reserve(static_cast<std::size_t>(q.patch_count) * channels);
-  for (std::uint32_t first = 0; first < q.patch_count; first += per_run) {
+  for (std::uint32_t first = 0; first < q.patch_count;) {
+    const std::uint16_t per_run = protocol::results_per_payload(link_.payload_budget(), channels);
     const auto count = static_cast<std::uint16_t>(std::min<std::uint32_t>(per_run, q.patch_count - first));
-    const Answer a = link_.request(MessageType::read_result,
-                                   payload_of(protocol::ResultRequest{static_cast<std::uint16_t>(first), count}));
+    Answer a;
+    try {
+      a = link_.request(MessageType::read_result, payload_of(protocol::ResultRequest{static_cast<std::uint16_t>(first), count}),
+                        protocol::kResultRunHeaderBytes + 4u * channels * count);  // the answer's size
+    } catch (const PayloadShrunk&) {
+      continue;  // reading changes nothing: ask again for fewer
+    }
     protocol::ResultRun run{};
     if (a.type != MessageType::result || !protocol::decode(a.payload.data(), a.payload.size(), &run) || run.first != first ||
         run.count != count || run.channels != channels)
@@ -192,6 +247,7 @@ std::vector<std::uint32_t> RemoteScene::read_results() {
     protocol::WireReader r(a.payload.data() + protocol::kResultRunHeaderBytes,
                            a.payload.size() - protocol::kResultRunHeaderBytes);
     for (std::size_t k = 0; k < std::size_t{count} * channels; ++k) values.push_back(r.u32());
+    first += count;
   }
   return values;
 }

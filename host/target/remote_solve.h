@@ -5,6 +5,8 @@
 
 #include <chrono>
 #include <functional>
+#include <optional>
+#include <vector>
 
 #include "fixed/fixed_solve.h"
 #include "target/target_link.h"
@@ -53,8 +55,12 @@ class RemoteScene {
 
  private:
   void send_patches();
-  void send_column(std::uint16_t column);  // resident: the whole column, run by run
-  Answer send_column_run(std::uint16_t column, std::uint16_t offset);
+  void send_column(std::uint16_t column);                                             // resident: the whole column, run by run
+  protocol::StatusReply send_column_run(std::uint16_t column, std::uint16_t offset);  // streaming
+  // Runs are built at the link's payload budget, which shrinks while damage persists; a run given
+  // up on for a smaller one (PayloadShrunk) may have reached the target all the same.
+  std::optional<std::uint16_t> taken_abandoned(const TargetError& e, std::uint16_t at, std::uint16_t column,
+                                               const std::vector<std::uint16_t>& abandoned) const;
   // The COLUMN payload of the run from `offset`; *count: the entries it holds.
   std::vector<std::uint8_t> column_run_payload(std::uint16_t column, std::uint16_t offset, std::uint16_t* count) const;
   std::vector<std::uint32_t> read_results();
