@@ -232,6 +232,63 @@ TEST(NoisyLink, ADamagedAnswerBringsAResendAtOnceNotATimeout) {
   EXPECT_EQ(link.stats().timeouts, 0u);
 }
 
+// Damages the answers to the host's sends number `from` to `from + count - 1` (counted from 1):
+// the target acts on the first of them, the host never sees it said so.
+class DamagesAnswersTo : public Transport {
+ public:
+  DamagesAnswersTo(Transport& inner, std::vector<std::pair<int, int>> spans) : inner_(inner), spans_(std::move(spans)) {}
+  // (spans: {from, count} pairs)
+  std::string describe() const override { return inner_.describe(); }
+  void write(std::span<const std::uint8_t> bytes) override {
+    ++sends_;
+    damage_next_ = false;
+    for (const auto& [from, count] : spans_) damage_next_ = damage_next_ || (sends_ >= from && sends_ < from + count);
+    inner_.write(bytes);
+  }
+  std::size_t read(std::span<std::uint8_t> out, std::chrono::milliseconds timeout) override {
+    const std::size_t n = inner_.read(out, timeout);
+    if (damage_next_ && n > 2) {
+      out[1] = out[1] == 0x01 ? 0x03 : 0x01;  // never a delimiter
+      damage_next_ = false;
+      ++damaged;
+    }
+    return n;
+  }
+  int damaged = 0;
+
+ private:
+  Transport& inner_;
+  std::vector<std::pair<int, int>> spans_;
+  int sends_ = 0;
+  bool damage_next_ = false;
+};
+
+// A run given up on for a smaller one had reached the target: the smaller one is refused as out of
+// order, and the host takes the target's count as the run's delivery rather than failing.
+TEST(NoisyLink, ARunThatArrivedThoughItsAnswersWereLostIsTakenAsDelivered) {
+  const QuantisedScene q = scene(300);  // PATCHES in two runs at 4096 bytes (186 and 114 patches); columns of 607
+  // Sends: 1 HELLO, 2 BEGIN_SCENE, 3 and 4 PATCHES, 5 the first COLUMN. Each third damaged answer
+  // in a row shrinks the budget (to what the measured damage lets through half the time).
+  struct Lost {
+    int from, count;  // the sends whose answers are damaged
+    std::uint64_t shrinks;
+  };
+  // PATCHES from 186: one shrink takes the budget below its 2,512 bytes; rebuilt, it is refused
+  // (the target holds all 300) and taken as delivered. COLUMN 0: the third shrink takes the budget
+  // below its 607 bytes; rebuilt, it is refused (the target holds the whole column) and taken.
+  for (const Lost& c : {Lost{4, 3, 1}, Lost{5, 9, 3}}) {
+    EmulatorTransport emulator({"--profile", "264k"});
+    DamagesAnswersTo damaging(emulator, {{c.from, c.count}});
+    TargetLink link(damaging);
+    link.handshake();
+    RemoteScene remote(link, q, TargetMode::resident);
+    EXPECT_EQ(damaging.damaged, c.count);
+    EXPECT_EQ(link.stats().payload_shrinks, c.shrinks) << c.from;
+    EXPECT_EQ(link.stats().refusals, 0u) << c.from;  // the target read every frame
+    expect_identical(remote.solve(options()), in_process(q));
+  }
+}
+
 TEST(NoisyLink, PayloadsShrinkWhileDamagePersistsAndGrowBackAfterCleanRuns) {
   const QuantisedScene q = scene(150);  // PATCHES: 3,300 bytes; resident columns of 300
   EmulatorTransport emulator({"--profile", "264k"});
