@@ -162,9 +162,9 @@ std::string milliseconds(RetransmitTimer::Duration d) {
   return text;
 }
 
-// "52", "3.1", "0.04": two significant figures at most, never an exponent.
-std::string per_ten_thousand(double rate) {
-  const double x = rate * 1e4;
+// "52", "3.1", "0.04", "0.00012": two significant figures at most, never an exponent.
+std::string two_figures(double x) {
+  if (x < 1e-4) return "less than 0.0001";
   char text[32];
   std::snprintf(text, sizeof text, x >= 10 ? "%.0f" : (x >= 1 ? "%.1f" : "%.2g"), x);
   return text;
@@ -204,11 +204,11 @@ std::string TargetLink::damage(MessageType type, const Tally& tally, std::size_t
   bool at_least = false;
   const double rate = damage_.rate(&at_least);
   const double whole = std::pow(1 - rate, static_cast<double>(wire_bytes));
-  char percent[16];
-  std::snprintf(percent, sizeof percent, whole >= 0.01 ? "%.0f" : "%.2g", whole * 100);
-  return what + "; the link corrupts " + (at_least ? "at least " : "about ") + per_ten_thousand(rate) +
+  return what + "; the link corrupts " + (at_least ? "at least " : "about ") + two_figures(rate * 1e4) +
          " in 10^4 bytes, so a frame of " + std::to_string(wire_bytes) + " bytes arrives whole " +
-         (at_least ? "at most " : "about ") + percent + " % of the time: check the cable, its length and the link's speed";
+         (at_least ? "at most " : "about ") +
+         (whole >= 0.01 ? std::to_string(std::lround(whole * 100)) : two_figures(whole * 100)) +
+         " % of the time: check the cable, its length and the link's speed";
 }
 
 // A transport's error as the link reports it: named by the transport once (most transports'

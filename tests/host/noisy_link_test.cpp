@@ -169,6 +169,22 @@ TEST(NoisyLink, ATargetThatStopsAnsweringIsStillCalledSilentAfterBackingOff) {
   EXPECT_EQ(link.stats().retransmits, 4u);
 }
 
+TEST(NoisyLink, ATargetThatNeverAnswersIsCalledSilentNotDamaged) {
+  HangsAfterHello target;
+  target.answered_ = 1;  // not even HELLO
+  TargetLink link(target, {std::chrono::milliseconds(20), 8});
+  try {
+    link.handshake();
+    FAIL() << "silence was taken for an answer";
+  } catch (const LinkError& e) {
+    // No round trip measured: the first wait, which is also the ceiling, every time.
+    EXPECT_EQ(
+        std::string(e.what()),
+        "hung did not answer HELLO after 8 attempts, 20 ms each, nothing came back: is the target running and on this link?");
+  }
+  EXPECT_EQ(target.answered_, 9);  // 1 + the 8 sends it saw
+}
+
 // Refuses every frame as a target does one whose CRC does not match.
 class RefusesEverything : public HangsAfterHello {
  public:
