@@ -59,7 +59,9 @@ struct LinkOptions {
   std::chrono::milliseconds timeout{500};  // the longest wait for one answer; also the first, before a round trip is measured
   int attempts = 8;                        // sends in a row that draw nothing back: then the target is silent
   int damaged_sends = 64;                  // sends of one request in all, when what comes back is refused or damaged
-  std::chrono::milliseconds shortest_timeout{20};  // the floor under the measured round trip's timeout
+  // The floor under the measured round trip's timeout: above a busy machine's scheduling stalls
+  // (two cores, a dozen runnable processes: tens of ms), which would otherwise resend for nothing.
+  std::chrono::milliseconds shortest_timeout{50};
 };
 
 struct LinkStats {

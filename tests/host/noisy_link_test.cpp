@@ -160,9 +160,9 @@ TEST(NoisyLink, ATargetThatStopsAnsweringIsStillCalledSilentAfterBackingOff) {
     link.request(protocol::MessageType::status, {});
     FAIL() << "silence was taken for an answer";
   } catch (const LinkError& e) {
-    // The measured round trip is far below the 20 ms floor: waits of 20, 40, 80, 160, 200 ms.
+    // The measured round trip is far below the 50 ms floor: waits of 50, 100, 200, 200, 200 ms.
     EXPECT_EQ(std::string(e.what()),
-              "hung did not answer STATUS after 5 attempts, waiting 20 to 200 ms, nothing came back: "
+              "hung did not answer STATUS after 5 attempts, waiting 50 to 200 ms, nothing came back: "
               "is the target running and on this link?");
   }
   EXPECT_EQ(link.stats().timeouts, 5u);
