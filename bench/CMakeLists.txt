@@ -3,6 +3,11 @@ find_package(benchmark REQUIRED)
 # Speed and convergence figures live here, never in timed tests.
 add_executable(radbake_bench main.cpp solver_bench.cpp link_bench.cpp formfactor_bench.cpp bake_bench.cpp)
 target_link_libraries(radbake_bench PRIVATE radbake_bake radbake_analytic radbake_reference radbake_formfactor benchmark::benchmark)
+# The noisy-link benchmark damages bytes with the tests' fault transport (tests/support).
+if(TARGET radbake_test_support)
+  target_sources(radbake_bench PRIVATE noisy_link_bench.cpp)
+  target_link_libraries(radbake_bench PRIVATE radbake_test_support)
+endif()
 target_include_directories(radbake_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 radbake_warnings(radbake_bench)
 # The form-factor benchmarks measure Embree's raw packet rate through the ray caster's own scene

@@ -5,6 +5,8 @@ radbake_host_library(target
   child_process.cpp
   emulator_transport.cpp
   target_link.cpp
+  retransmit_timer.cpp
+  link_damage.cpp
   remote_solve.cpp
   qemu_target.cpp
   instruction_counts.cpp
