@@ -10,7 +10,7 @@
 
 #include "fixed/fixed_solve.h"
 #include "radbake/protocol/frame.h"
-#include "scenes/analytic_scenes.h"
+#include "analytic/analytic_scenes.h"
 #include "support/byte_fault_transport.h"
 #include "target/emulator_transport.h"
 #include "target/remote_solve.h"
