@@ -29,6 +29,7 @@ add_library(radbake_host STATIC
   target/counts_file.cpp
   io/atomic_file.cpp
   io/staged_directory.cpp
+  io/interruption.cpp
   io/missing_folders.cpp
 )
 add_library(radbake::host ALIAS radbake_host)

@@ -13,6 +13,8 @@ add_executable(radbake_tests
   host/remote_solve_test.cpp
   host/target_link_test.cpp
   host/missing_folders_test.cpp
+  host/staged_directory_test.cpp
+  host/interruption_test.cpp
   formfactor/cache_test.cpp
   protocol/hid_report_test.cpp
   protocol/messages_test.cpp

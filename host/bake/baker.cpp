@@ -9,6 +9,7 @@
 #include "bake/solve_problem.h"
 #include "bake/stage_rule.h"
 #include "io/atomic_file.h"
+#include "io/interruption.h"
 #include "io/staged_directory.h"
 
 namespace radbake::bake {
@@ -34,6 +35,7 @@ std::vector<glm::dvec3> solve_afresh(const MeshedBake& b, std::unique_ptr<Reside
   const BakeOptions& o = b.options;
   const auto progress = [&o](const char* stage) {
     return [&o, stage](double f) {
+      throw_if_interrupted();  // a stop signal ends the stage here (from any worker thread)
       if (o.progress) o.progress(stage, f);
     };
   };
@@ -105,6 +107,7 @@ BakeResult Baker::bake(const BakeOptions& o) {
   const std::uint64_t geometry_key = form_factor_stage_key(meshed.form_factor_scene, settings.form_factors);
   const std::uint64_t this_solve_key = solve_key(geometry_key, scene, mesh, settings, o);
   report.stages.add("mesh", true, seconds_since(start));
+  throw_if_interrupted();
   result.warnings = loaded.warnings;
   report.scene = scene_report(o.scene, loaded, mesh, settings.patch_size);
   report.quality = to_string(o.quality);
@@ -112,6 +115,9 @@ BakeResult Baker::bake(const BakeOptions& o) {
   // The output folder first: an unwritable one fails before the expensive stages.
   StagedDirectory out(o.out);
   result.out = out.target();
+  if (out.reclaimed())
+    result.warnings.push_back("removed " + std::to_string(out.reclaimed()) + " staging folder" +
+                              (out.reclaimed() == 1 ? "" : "s") + " left beside " + out.target().string() + " by stopped bakes");
   const std::optional<BakeState> previous = read_bake_state(out.target());
   std::vector<glm::dvec3> radiosity;
   if (solve_reusable(previous, geometry_key, this_solve_key, mesh.patches.size()) && report.reuse_solve_of(previous->report)) {
@@ -121,6 +127,7 @@ BakeResult Baker::bake(const BakeOptions& o) {
   }
 
   // Display, and the tables.
+  throw_if_interrupted();
   start = Clock::now();
   report.display = write_display(out.path(), scene, mesh, radiosity, {o.camera, settings.lightmap_texels_per_patch});
   write_file_atomically(out.path() / "patches.csv", [&](std::ostream& s) { write_patch_table(s, scene, mesh, radiosity); });
@@ -129,6 +136,7 @@ BakeResult Baker::bake(const BakeOptions& o) {
   const nlohmann::json report_json = report.to_json();
   write_file_atomically(out.path() / "report.json", [&](std::ostream& s) { s << report_json.dump(2) << '\n'; });
   write_bake_state(out.path(), {geometry_key, this_solve_key, radiosity, report_json});
+  throw_if_interrupted();  // a stop asked for before this point leaves the folder as it was
   out.commit();
   return result;
 }

@@ -2,8 +2,12 @@
 #include <exception>
 
 #include "commands.h"
+#include "io/interruption.h"
 
 int main(int argc, char** argv) {
+  // SIGTERM, SIGINT, SIGHUP: the children are killed at once, the work unwinds (the staging
+  // folder goes, the output stays as it was) and radbake ends by the same signal.
+  radbake::install_stop_handlers();
   CLI::App app{"radbake: bakes diffuse global illumination (radiosity) with the solve on a small board"};
   app.require_subcommand(1);
   radbake::cli::add_demo_command(app);
@@ -12,14 +16,18 @@ int main(int argc, char** argv) {
   radbake::cli::add_formfactors_command(app);
   radbake::cli::add_bake_command(app);
   radbake::cli::add_bench_command(app);
+  int code = 0;
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    const int code = app.exit(e);
-    return code == 0 ? 0 : radbake::cli::kExitUsage;
+    code = app.exit(e) == 0 ? 0 : radbake::cli::kExitUsage;
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "radbake: %s\n", e.what());
-    return radbake::cli::kExitFailure;
+    // What a killed child's closed link says is not the news: the signal is.
+    if (const int s = radbake::stop_signal())
+      std::fprintf(stderr, "radbake: stopped by %s; nothing was written\n", radbake::signal_name(s));
+    else std::fprintf(stderr, "radbake: %s\n", e.what());
+    code = radbake::cli::kExitFailure;
   }
-  return 0;
+  if (const int s = radbake::stop_signal()) radbake::reraise(s);  // even after a finished bake: the caller asked for a stop
+  return code;
 }

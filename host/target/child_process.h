@@ -1,5 +1,8 @@
 // A child process with chosen standard streams, ended (politely, then firmly) when destroyed.
-// The emulator board runs as one, whichever link it serves.
+// The emulator board runs as one, whichever link it serves, and QEMU. It also ends with radbake on
+// every other exit path: a stop signal kills it (io/interruption.h), and so does the parent-death
+// signal (SIGKILL) when radbake dies outright. That signal comes when the *thread* that started
+// the child ends: start children from a thread that outlives them (the main thread does).
 #pragma once
 
 #include <sys/types.h>
@@ -12,7 +15,8 @@ namespace radbake {
 class ChildProcess {
  public:
   // Starts path with args; stdin/stdout/stderr of the child become the given descriptors (-1:
-  // inherit). Throws TransportError(not_found) when it cannot be started.
+  // inherit). Throws TransportError(not_found) when it cannot be started, Interrupted once a stop
+  // was asked for.
   ChildProcess(const std::string& path, const std::vector<std::string>& args, int in_fd, int out_fd, int err_fd);
   ~ChildProcess();
   ChildProcess(const ChildProcess&) = delete;

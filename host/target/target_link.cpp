@@ -2,6 +2,8 @@
 
 #include <string>
 
+#include "io/interruption.h"
+
 namespace radbake {
 namespace {
 
@@ -119,6 +121,7 @@ bool TargetLink::await(std::uint16_t sequence, Answer& answer, std::chrono::stea
       return true;
     }
     if (refused) return false;  // resend now rather than wait out the timeout
+    throw_if_interrupted();     // a stop signal: a target with no child to kill (serial, USB) stops here too
     const auto now = std::chrono::steady_clock::now();
     if (now >= deadline) {
       ++stats_.timeouts;

@@ -25,3 +25,14 @@ set_tests_properties(cli_bake_count_instructions_refuses_the_emulator PROPERTIES
 add_test(NAME cli_bake_count_instructions_names_the_flag_and_the_target COMMAND radbake bake ${_count_args})
 set_tests_properties(cli_bake_count_instructions_names_the_flag_and_the_target PROPERTIES
   PASS_REGULAR_EXPRESSION "--count-instructions needs a qemu: target \\(qemu:m3 or qemu:microbit\\); --target 'emulator' is the emulator")
+
+# radbake bake stopped by signals, and its staging folders' lock (issue 19): real radbake processes.
+add_executable(radbake_exit_paths_tests exit_paths_test.cpp ${CMAKE_CURRENT_SOURCE_DIR}/../scene/temp_dir.cpp)
+target_include_directories(radbake_exit_paths_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../scene ${CMAKE_CURRENT_SOURCE_DIR}/..)
+target_link_libraries(radbake_exit_paths_tests PRIVATE radbake_bake GTest::gtest_main)
+target_compile_definitions(radbake_exit_paths_tests PRIVATE RADBAKE_CLI="$<TARGET_FILE:radbake>"
+                           RADBAKE_EXIT_PATHS_CACHE="${CMAKE_CURRENT_BINARY_DIR}/exit-paths-cache"
+                           RADBAKE_SHARED_SCENES="${RADBAKE_SHARED_SCENES}" RADBAKE_PROJECT_SCENES="${PROJECT_SOURCE_DIR}/scenes")
+add_dependencies(radbake_exit_paths_tests radbake)
+radbake_warnings(radbake_exit_paths_tests)
+gtest_discover_tests(radbake_exit_paths_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300 RESOURCE_LOCK qemu)
