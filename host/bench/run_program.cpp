@@ -1,6 +1,7 @@
 #include "bench/run_program.h"
 
 #include <fcntl.h>
+#include <signal.h>
 #include <spawn.h>
 #include <sys/resource.h>
 #include <sys/wait.h>
@@ -9,6 +10,8 @@
 #include <cerrno>
 #include <cstring>
 #include <stdexcept>
+
+#include "io/interruption.h"
 
 extern char** environ;
 
@@ -33,11 +36,21 @@ ProgramRun run_program(const std::vector<std::string>& args, const std::filesyst
   const int spawned = posix_spawn(&pid, args[0].c_str(), &actions, nullptr, argv.data(), environ);
   posix_spawn_file_actions_destroy(&actions);
   if (spawned != 0) throw std::runtime_error("cannot start " + args[0] + ": " + std::strerror(spawned));
+  // A stop signal kills it with the rest of radbake's children (io/interruption.h); a stop asked
+  // for before it was registered, here.
+  register_child(pid);  // a full table (64 at once) only leaves it unregistered
+  if (stop_signal()) ::kill(pid, SIGKILL);
 
+  // Seen ended first (WNOWAIT), unregistered, then reaped: the handler never kills a reused pid.
+  siginfo_t info{};
+  while (::waitid(P_PID, static_cast<id_t>(pid), &info, WEXITED | WNOWAIT) < 0 && errno == EINTR) {
+  }
+  unregister_child(pid);
   int status = 0;
   rusage usage{};
   while (wait4(pid, &status, 0, &usage) < 0)
     if (errno != EINTR) throw std::runtime_error("waiting for " + args[0] + ": " + std::strerror(errno));
+  throw_if_interrupted();
   ProgramRun run;
   run.exited = WIFEXITED(status);
   run.exit_code = run.exited ? WEXITSTATUS(status) : 0;

@@ -23,8 +23,7 @@ int main(int argc, char** argv) {
     code = app.exit(e) == 0 ? 0 : radbake::cli::kExitUsage;
   } catch (const std::exception& e) {
     // What a killed child's closed link says is not the news: the signal is.
-    if (const int s = radbake::stop_signal())
-      std::fprintf(stderr, "radbake: stopped by %s; nothing was written\n", radbake::signal_name(s));
+    if (const int s = radbake::stop_signal()) std::fprintf(stderr, "radbake: stopped by %s\n", radbake::signal_name(s));
     else std::fprintf(stderr, "radbake: %s\n", e.what());
     code = radbake::cli::kExitFailure;
   }

@@ -93,6 +93,11 @@ std::string sig(int signal) { return std::string("SIG") + sigabbrev_np(signal); 
 
 bool exists(pid_t pid) { return ::kill(pid, 0) == 0; }
 
+// A child a broken radbake left running: ended here, so a failing test leaves no orphan behind.
+void end_leftover(pid_t child) {
+  if (::kill(child, SIGKILL) == 0) ::waitpid(child, nullptr, 0);
+}
+
 bool wait_until(const std::function<bool()>& condition, std::chrono::milliseconds limit) {
   const auto deadline = Clock::now() + limit;
   while (!condition()) {
@@ -237,6 +242,7 @@ void expect_a_clean_stop(int signal, const std::string& target, const std::strin
   for (pid_t c : children) {
     EXPECT_FALSE(exists(c)) << child_name << " " << c << " outlived radbake";
     EXPECT_EQ(::waitpid(c, nullptr, WNOHANG), -1) << child_name << " " << c << " was left for someone else to reap";
+    end_leftover(c);
   }
   EXPECT_TRUE(entries_starting(dir, ".out.staging-").empty());
   EXPECT_TRUE(entries_starting(dir, ".out.lock").empty());
@@ -268,7 +274,7 @@ std::optional<int> kill_solving_bake(const std::filesystem::path& dir, const std
   EXPECT_EQ(::kill(r.pid, SIGKILL), 0);
   const std::optional<int> status = wait_exit(r.pid, 30s);
   EXPECT_TRUE(status && WIFSIGNALED(*status) && WTERMSIG(*status) == SIGKILL);
-  const std::optional<int> child = wait_exit(*children.begin(), 10s);  // ours once radbake is gone
+  const std::optional<int> child = wait_exit(*children.begin(), 10s);  // ours once radbake is gone (else killed)
   EXPECT_TRUE(child) << child_name << " outlived radbake by 10 s";
   return child;
 }
