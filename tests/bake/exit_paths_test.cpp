@@ -160,7 +160,8 @@ const std::string kCache = RADBAKE_EXIT_PATHS_CACHE;
 // The bake every test stops: a Cornell box fine enough (3,780 patches, streamed) and a tolerance
 // small enough that the solve runs on for seconds after its target starts (13 s of solve on the
 // emulator on this two-core machine; the form factors before it come from the cache).
-std::vector<std::string> long_bake(const std::filesystem::path& dir, const std::string& target) {
+std::vector<std::string> long_bake(const std::filesystem::path& dir, const std::string& target,
+                                   const std::string& cache = kCache) {
   return {"bake",
           project_scene("cornell-box.obj").string(),
           "--out",
@@ -176,7 +177,7 @@ std::vector<std::string> long_bake(const std::filesystem::path& dir, const std::
           "--tolerance",
           "1e-12",
           "--cache",
-          kCache,
+          cache,
           "--quiet"};
 }
 
@@ -259,6 +260,25 @@ TEST(BakeStopped, BySighupEndsTheEmulatorAndKeepsTheOutput) { expect_a_clean_sto
 TEST(BakeStopped, BySigtermEndsQemuAndKeepsTheOutput) {
   RADBAKE_SKIP_FOR_MISSING_TOOL(missing_qemu_m3());
   expect_a_clean_stop(SIGTERM, "qemu:m3", "qemu-system-arm");
+}
+
+// A stop while the form factors are computed (seconds of CPU on every core, no child to kill):
+// the stage notices at its next row and the bake ends by the signal, before it starts a target
+// and before the form factors it did not finish reach the cache.
+TEST(BakeStopped, BySigtermDuringTheFormFactorsStopsThem) {
+  ASSERT_TRUE(kSubreaper);
+  const std::filesystem::path dir = fresh_temp_dir();
+  const Radbake r = start(dir, long_bake(dir, "emulator", (dir / "cache").string()), "stopped");
+  // The staging folder is made after the mesh, before the form factors.
+  ASSERT_TRUE(wait_until([&] { return !entries_starting(dir, ".out.staging-").empty(); }, 60s)) << slurp(r.err);
+  ASSERT_EQ(::kill(r.pid, SIGTERM), 0);
+  const std::optional<int> status = wait_exit(r.pid, 30s);
+  ASSERT_TRUE(status);
+  EXPECT_TRUE(WIFSIGNALED(*status) && WTERMSIG(*status) == SIGTERM) << describe(*status) << "; " << slurp(r.err);
+  EXPECT_EQ(::waitpid(-1, nullptr, WNOHANG), -1);  // no child of radbake's came to us
+  EXPECT_TRUE(entries_starting(dir, ".out").empty());
+  const bool cached = std::filesystem::exists(dir / "cache") && !std::filesystem::is_empty(dir / "cache");
+  EXPECT_FALSE(cached) << "the form factors were finished and stored: the stop was not noticed in the stage";
 }
 
 // SIGKILL of radbake while `child_name` solves: radbake cannot act, the kernel does. The child
