@@ -12,8 +12,9 @@ radbake_host_library(target
   instruction_counts.cpp
   counts_file.cpp
 )
-# The solve on the target is checked against the same solve in this process (fixed, session).
-target_link_libraries(radbake_target PUBLIC radbake_transport radbake_fixed radbake_protocol PRIVATE radbake_session)
+# The solve on the target is checked against the same solve in this process (fixed, session); a stop
+# signal ends the children and the waits for an answer (io/interruption).
+target_link_libraries(radbake_target PUBLIC radbake_transport radbake_fixed radbake_protocol PRIVATE radbake_session radbake_io)
 target_compile_definitions(radbake_target PRIVATE RADBAKE_EMULATOR_PATH="$<TARGET_FILE:radbake-emulator>")
 add_dependencies(radbake_target radbake-emulator)
 # The Cortex-M images QemuMachine runs: the boards' cross builds (their presets build into build/<board>).

@@ -5,6 +5,8 @@
 #include <cstdio>
 #include <string>
 
+#include "io/interruption.h"
+
 namespace radbake {
 namespace {
 
@@ -261,6 +263,7 @@ TargetLink::Outcome TargetLink::await(std::uint16_t sequence, Answer& answer, st
       return outcome;
     }
     if (resend) return outcome;
+    throw_if_interrupted();  // a stop signal: a target with no child to kill (serial, USB) stops here too
     const auto now = std::chrono::steady_clock::now();
     if (now >= deadline) {
       // A frame begun and not ended by now lost its delimiter: end it here (it may be whole, or

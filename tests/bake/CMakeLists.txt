@@ -15,3 +15,10 @@ set_tests_properties(cli_bake_count_instructions_refuses_the_emulator PROPERTIES
 add_test(NAME cli_bake_count_instructions_names_the_flag_and_the_target COMMAND radbake bake ${_count_args})
 set_tests_properties(cli_bake_count_instructions_names_the_flag_and_the_target PROPERTIES
   PASS_REGULAR_EXPRESSION "--count-instructions needs a qemu: target \\(qemu:m3 or qemu:microbit\\); --target 'emulator' is the emulator")
+
+# radbake bake stopped by signals, and its staging folders' lock (issue 19): real radbake processes.
+radbake_test_binary(exit_paths SOURCES exit_paths_test.cpp LINKS radbake_bake radbake_scene_test_support
+                    PROPERTIES TIMEOUT 300 RESOURCE_LOCK qemu)
+target_compile_definitions(radbake_exit_paths_tests PRIVATE RADBAKE_CLI="$<TARGET_FILE:radbake>"
+                           RADBAKE_EXIT_PATHS_CACHE="${CMAKE_CURRENT_BINARY_DIR}/exit-paths-cache")
+add_dependencies(radbake_exit_paths_tests radbake)
