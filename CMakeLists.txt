@@ -28,9 +28,14 @@ if(RADBAKE_BUILD_FUZZERS)
 endif()
 
 if(RADBAKE_BUILD_HOST)
+  if(RADBAKE_BUILD_TESTS)
+    # Before host/, although its folders register no tests since they moved to tests/: CMake writes
+    # each folder's CTestTestfile only where testing is on, so a build tree from before the move
+    # would otherwise keep running the old test binaries registered in build/*/host/.
+    enable_testing()
+  endif()
   add_subdirectory(host)
   if(RADBAKE_BUILD_TESTS)
-    enable_testing()
     add_subdirectory(tests)
   endif()
   if(RADBAKE_BUILD_BENCHMARKS)
