@@ -19,10 +19,6 @@ add_subdirectory(shared)
 add_subdirectory(firmware)
 add_subdirectory(boards)
 
-if(RADBAKE_BUILD_FUZZERS)
-  add_subdirectory(tests/fuzz)
-endif()
-
 if(RADBAKE_BUILD_HOST)
   if(RADBAKE_BUILD_TESTS)
     enable_testing()  # before host/, whose libraries register their own test binaries
@@ -34,4 +30,9 @@ if(RADBAKE_BUILD_HOST)
   if(RADBAKE_BUILD_BENCHMARKS)
     add_subdirectory(bench)
   endif()
+endif()
+
+# After host/: the host's fuzz targets link its libraries.
+if(RADBAKE_BUILD_FUZZERS)
+  add_subdirectory(tests/fuzz)
 endif()

@@ -12,6 +12,7 @@ add_executable(radbake_tests
   host/energy_balance_test.cpp
   host/remote_solve_test.cpp
   host/target_link_test.cpp
+  host/hostile_target_test.cpp
   host/missing_folders_test.cpp
   formfactor/cache_test.cpp
   protocol/hid_report_test.cpp

@@ -47,6 +47,7 @@ if(NOT DEFINED RADBAKE_BUILD_TESTS OR RADBAKE_BUILD_TESTS)
     ${scene_tests}/cornell_box_test.cpp
     ${scene_tests}/project_cornell_test.cpp
     ${scene_tests}/bad_files_test.cpp
+    ${scene_tests}/fuzzed_files_test.cpp
     ${scene_tests}/obj_policies_test.cpp
     ${scene_tests}/gltf_test.cpp
     ${scene_tests}/quad_grid_test.cpp

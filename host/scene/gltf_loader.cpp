@@ -48,9 +48,20 @@ struct Reader {
   std::set<int> on_path;  // nodes on the current path: a cycle is malformed
   int cameras_met = 0;
 
-  // The bytes of accessor `index`, checked to lie inside its view and buffer.
-  const unsigned char* element(const tinygltf::Accessor& accessor, std::size_t stride, std::size_t size,
-                               const std::string& where) const {
+  // Accessor `index`, which the file may not have.
+  const tinygltf::Accessor& accessor_at(int index, const std::string& where) const {
+    if (index < 0 || index >= static_cast<int>(model.accessors.size())) {
+      throw SceneError(file, 0,
+                       where + ": accessor " + std::to_string(index) + " does not exist (the file has " +
+                           std::to_string(model.accessors.size()) + ")");
+    }
+    return model.accessors[static_cast<std::size_t>(index)];
+  }
+
+  // The bytes of an accessor of elements of `size` bytes, checked to lie inside its view and
+  // buffer (without overflow: the counts and offsets are the file's); *stride: between elements.
+  const unsigned char* element(const tinygltf::Accessor& accessor, std::size_t size, const std::string& where,
+                               std::size_t* stride) const {
     if (accessor.sparse.isSparse) throw SceneError(file, 0, where + ": sparse accessors are not supported");
     if (accessor.bufferView < 0 || accessor.bufferView >= static_cast<int>(model.bufferViews.size())) {
       throw SceneError(file, 0, where + ": accessor has no buffer view");
@@ -60,21 +71,23 @@ struct Reader {
       throw SceneError(file, 0, where + ": buffer view names no buffer");
     }
     const tinygltf::Buffer& buffer = model.buffers[static_cast<std::size_t>(view.buffer)];
-    const std::size_t last = accessor.count == 0 ? 0 : accessor.byteOffset + stride * (accessor.count - 1) + size;
-    if (last > view.byteLength || view.byteOffset + view.byteLength > buffer.data.size()) {
+    *stride = view.byteStride != 0 ? view.byteStride : size;
+    const bool in_view = accessor.count == 0 ||
+                         (accessor.byteOffset <= view.byteLength && size <= view.byteLength - accessor.byteOffset &&
+                          accessor.count - 1 <= (view.byteLength - accessor.byteOffset - size) / *stride);
+    if (!in_view || view.byteOffset > buffer.data.size() || view.byteLength > buffer.data.size() - view.byteOffset) {
       throw SceneError(file, 0, where + ": accessor reaches past the end of its buffer");
     }
     return buffer.data.data() + view.byteOffset + accessor.byteOffset;
   }
 
   std::vector<glm::dvec3> positions(int index, const std::string& where) const {
-    const tinygltf::Accessor& accessor = model.accessors.at(static_cast<std::size_t>(index));
+    const tinygltf::Accessor& accessor = accessor_at(index, where);
     if (accessor.componentType != TINYGLTF_COMPONENT_TYPE_FLOAT || accessor.type != TINYGLTF_TYPE_VEC3) {
       throw SceneError(file, 0, where + ": POSITION must be float VEC3");
     }
-    const tinygltf::BufferView& view = model.bufferViews.at(static_cast<std::size_t>(std::max(accessor.bufferView, 0)));
-    const std::size_t stride = view.byteStride != 0 ? view.byteStride : 12;
-    const unsigned char* data = element(accessor, stride, 12, where);
+    std::size_t stride = 0;
+    const unsigned char* data = element(accessor, 12, where, &stride);
     std::vector<glm::dvec3> points(accessor.count);
     for (std::size_t i = 0; i < accessor.count; ++i) {
       float xyz[3];
@@ -93,7 +106,7 @@ struct Reader {
       for (std::size_t i = 0; i < vertex_count; ++i) out_indices.push_back(static_cast<std::uint32_t>(i));
       return out_indices;
     }
-    const tinygltf::Accessor& accessor = model.accessors.at(static_cast<std::size_t>(index));
+    const tinygltf::Accessor& accessor = accessor_at(index, where);
     std::size_t size = 0;
     switch (accessor.componentType) {
       case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: size = 1; break;
@@ -102,9 +115,8 @@ struct Reader {
       default: throw SceneError(file, 0, where + ": indices must be unsigned integers");
     }
     if (accessor.type != TINYGLTF_TYPE_SCALAR) throw SceneError(file, 0, where + ": indices must be scalars");
-    const tinygltf::BufferView& view = model.bufferViews.at(static_cast<std::size_t>(std::max(accessor.bufferView, 0)));
-    const std::size_t stride = view.byteStride != 0 ? view.byteStride : size;
-    const unsigned char* data = element(accessor, stride, size, where);
+    std::size_t stride = 0;
+    const unsigned char* data = element(accessor, size, where, &stride);
     for (std::size_t i = 0; i < accessor.count; ++i) {
       std::uint32_t value = 0;
       if (size == 1) value = data[i * stride];

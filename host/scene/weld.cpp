@@ -19,6 +19,17 @@ struct CellHash {
   }
 };
 
+// floor(v / cell) as a cell index, clamped to ±2^62: a point far from the origin against a small
+// tolerance (or a stray vertex no face uses) would overflow the integer, which is undefined. The
+// clamped cells only gather far points together; the distance test below still decides.
+std::int64_t cell_index(double v, double cell) {
+  constexpr double kLimit = 4611686018427387904.0;  // 2^62: its neighbours ±1 stay representable
+  const double c = std::floor(v / cell);
+  if (!(c > -kLimit)) return static_cast<std::int64_t>(-kLimit);
+  if (c >= kLimit) return static_cast<std::int64_t>(kLimit);
+  return static_cast<std::int64_t>(c);
+}
+
 }  // namespace
 
 Weld weld_positions(const std::vector<glm::dvec3>& positions, double tolerance) {
@@ -29,7 +40,7 @@ Weld weld_positions(const std::vector<glm::dvec3>& positions, double tolerance) 
   std::unordered_map<glm::i64vec3, std::vector<int>, CellHash> grid;
   for (std::size_t i = 0; i < positions.size(); ++i) {
     const glm::dvec3 p = positions[i];
-    const glm::i64vec3 c(std::floor(p.x / cell), std::floor(p.y / cell), std::floor(p.z / cell));
+    const glm::i64vec3 c(cell_index(p.x, cell), cell_index(p.y, cell), cell_index(p.z, cell));
     int found = -1;
     for (int dx = -1; dx <= 1 && found < 0; ++dx) {
       for (int dy = -1; dy <= 1 && found < 0; ++dy) {

@@ -1,5 +1,6 @@
 #include "target/remote_solve.h"
 
+#include <algorithm>
 #include <stdexcept>
 #include <string>
 #include <thread>
@@ -20,10 +21,15 @@ std::vector<std::uint8_t> payload_of(const Message& m) {
   return out;
 }
 
-protocol::StatusReply status_of(const Answer& a) {
+// A STATUS_REPLY for a scene of n patches: the columns it asks for are the scene's.
+protocol::StatusReply status_of(const Answer& a, std::uint16_t n) {
   protocol::StatusReply s{};
   if (a.type != MessageType::status_reply || !protocol::decode(a.payload.data(), a.payload.size(), &s))
     throw LinkError(std::string("expected STATUS_REPLY, got ") + protocol::message_type_name(a.type));
+  const bool asking = s.state == protocol::TargetState::need_column || s.state == protocol::TargetState::solving;
+  if (asking && (s.shooter >= n || (s.following != protocol::kNoPatch && s.following >= n)))
+    throw LinkError("STATUS_REPLY names shooter " + std::to_string(s.shooter) + ", following " + std::to_string(s.following) +
+                    ", in a scene of " + std::to_string(n) + " patches");
   return s;
 }
 
@@ -35,6 +41,13 @@ SolveMode choose_mode(const protocol::HelloReply& target, std::uint16_t n, std::
   const std::string name = target.target_name;
   if (channels > target.max_channels)
     throw std::runtime_error("target '" + name + "' solves at most " + std::to_string(target.max_channels) + " channels");
+  // One record of each run must fit a payload, or the runs would be empty (and never end).
+  const std::size_t smallest = std::max({4 + protocol::patch_record_bytes(channels), protocol::kColumnRunHeaderBytes + 2,
+                                         protocol::kResultRunHeaderBytes + 4u * channels});
+  if (target.max_payload < smallest)
+    throw std::runtime_error("target '" + name + "' takes payloads of " + std::to_string(target.max_payload) +
+                             " bytes; a scene of " + std::to_string(channels) + " channels needs at least " +
+                             std::to_string(smallest));
   const auto fits = [&](std::size_t bytes) { return bytes != 0 && bytes <= target.arena_bytes; };
   if (requested == TargetMode::resident && !fits(resident))
     throw std::runtime_error("resident mode needs " + std::to_string(resident) + " bytes for " + std::to_string(n) +
@@ -132,24 +145,24 @@ void RemoteScene::send_column(std::uint16_t column) {
 FixedSolveResult RemoteScene::solve(const RemoteSolveOptions& options) {
   const protocol::SolveRequest request{to_fraction_q32(options.tolerance), options.max_shots,
                                        static_cast<std::uint8_t>(options.lookahead ? protocol::kSolveLookahead : 0)};
-  protocol::StatusReply status = status_of(link_.request(MessageType::solve, payload_of(request)));
+  const std::uint16_t n = scene_->patch_count;
+  protocol::StatusReply status = status_of(link_.request(MessageType::solve, payload_of(request)), n);
   const auto report = [&] {
     if (options.progress) options.progress(status);
   };
   report();
-  const std::uint16_t n = scene_->patch_count;
   // Bounded: every round trip either delivers a run, or the target is shooting (and stops at
   // max_shots). Streaming follows the target's own account of what it holds, so a lost or
   // repeated frame never confuses the two sides.
   while (status.state == protocol::TargetState::need_column || status.state == protocol::TargetState::solving) {
     if (mode_ == SolveMode::streaming && status.shooter_received < n) {
-      status = status_of(send_column_run(status.shooter, status.shooter_received));
+      status = status_of(send_column_run(status.shooter, status.shooter_received), n);
     } else if (mode_ == SolveMode::streaming && status.following != protocol::kNoPatch && status.following_received < n) {
       ++runs_sent_ahead_;
-      status = status_of(send_column_run(status.following, status.following_received));  // ahead of need
+      status = status_of(send_column_run(status.following, status.following_received), n);  // ahead of need
     } else {
       if (mode_ == SolveMode::resident) std::this_thread::sleep_for(options.poll_interval);
-      status = status_of(link_.request(MessageType::status, {}));
+      status = status_of(link_.request(MessageType::status, {}), n);
     }
     report();
   }

@@ -37,6 +37,10 @@ const protocol::HelloReply& TargetLink::handshake() {
     throw LinkError(std::string("target '") + hello.target_name + "' speaks protocol version " +
                     std::to_string(hello.protocol_version) + ", this host speaks " + std::to_string(protocol::kProtocolVersion) +
                     ": update the firmware or the host tool");
+  // The name goes to terminals and into JSON reports (which refuse invalid UTF-8 when written: a
+  // bake's report would fail at its end), so only printable ASCII is kept of what a board says.
+  for (char& c : hello.target_name)
+    if (c != '\0' && (c < 0x20 || c > 0x7E)) c = '?';
   hello_ = hello;
   session_ = hello.session;
   return hello_;
