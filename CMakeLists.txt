@@ -23,10 +23,6 @@ add_subdirectory(shared)
 add_subdirectory(firmware)
 add_subdirectory(boards)
 
-if(RADBAKE_BUILD_FUZZERS)
-  add_subdirectory(tests/fuzz)
-endif()
-
 if(RADBAKE_BUILD_HOST)
   if(RADBAKE_BUILD_TESTS)
     # Before host/, although its folders register no tests since they moved to tests/: CMake writes
@@ -41,4 +37,9 @@ if(RADBAKE_BUILD_HOST)
   if(RADBAKE_BUILD_BENCHMARKS)
     add_subdirectory(bench)
   endif()
+endif()
+
+# After host/: the host's fuzz targets link its libraries.
+if(RADBAKE_BUILD_FUZZERS)
+  add_subdirectory(tests/fuzz)
 endif()
