@@ -1,7 +1,7 @@
 # The Cortex-M images under qemu-system-arm, driven by the host as a board is (issue 6), and the
 # checks their builds make, proven able to fail.
 # One QEMU at a time: on a two-core machine two emulated boards slow each other past the link's timeouts.
-radbake_test_binary(qemu SOURCES qemu_target_test.cpp LINKS radbake_target radbake_analytic PROPERTIES TIMEOUT 300 RESOURCE_LOCK qemu)
+radbake_test_binary(qemu SOURCES qemu_target_test.cpp LINKS radbake_target radbake_analytic radbake_test_support PROPERTIES TIMEOUT 300 RESOURCE_LOCK qemu)
 
 # Instruction counts and link throughput of the images (scripts/bench-qemu); figures, not a test.
 add_executable(radbake_qemu_bench qemu_bench.cpp)

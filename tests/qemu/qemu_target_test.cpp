@@ -4,6 +4,7 @@
 // frames sent to the real image are refused and recovered from, and QEMU never outlives its
 // launcher. Skipped, saying why, only when QEMU or an image is missing (scripts/test builds them).
 #include "target/qemu_target.h"
+#include "support/identical_solves.h"
 #include "support/missing_tool.h"
 
 #include <gtest/gtest.h>
@@ -51,16 +52,6 @@ RemoteSolveOptions options() {
   return o;
 }
 
-void expect_identical(const FixedSolveResult& a, const FixedSolveResult& b) {
-  EXPECT_EQ(a.radiosity_lsb, b.radiosity_lsb);
-  EXPECT_EQ(a.report.shots, b.report.shots);
-  EXPECT_EQ(a.report.emitted_power, b.report.emitted_power);
-  EXPECT_EQ(a.report.unshot_power, b.report.unshot_power);
-  EXPECT_EQ(a.report.residue_q16, b.report.residue_q16);
-  EXPECT_EQ(a.report.saturations, b.report.saturations);
-  EXPECT_EQ(a.report.stop, b.report.stop);
-}
-
 // The emulator's answer for the same inputs and capacity.
 FixedSolveResult on_emulator(const QuantisedScene& q, const char* profile, SolveMode* mode) {
   EmulatorTransport emulator({"--profile", profile});
@@ -90,7 +81,7 @@ TEST(QemuTarget, EachImageSolvesTheCornellCubeBitIdenticallyToTheEmulator) {
     EXPECT_EQ(std::string(hello.target_name), std::string("qemu-") + c.board);
     EXPECT_EQ(hello.link, protocol::LinkKind::uart);
     const FixedSolveResult got = solve_on_target(link, q, TargetMode::automatic, options());
-    expect_identical(got, expected);
+    test_support::expect_identical_solves(got, expected);
     EXPECT_EQ(got.report.stop, fw::StopReason::converged) << c.board;
   }
 }
@@ -109,7 +100,7 @@ TEST(QemuTarget, SceneTooBigForResidentStreamsOnTheM0AndStaysResidentOnTheM3) {
     link.handshake();
     RemoteScene remote(link, q);
     EXPECT_EQ(remote.mode(), expected_mode) << c.board;
-    expect_identical(remote.solve(options()), expected);
+    test_support::expect_identical_solves(remote.solve(options()), expected);
   }
 }
 
@@ -156,7 +147,7 @@ TEST(QemuTarget, ACorruptedAndATruncatedFrameAreRefusedByTheImageAndRecoveredFro
     EXPECT_EQ(link.stats().refusals, 2u) << c.board;
     EXPECT_EQ(link.stats().retransmits, 2u) << c.board;
     EXPECT_EQ(link.stats().timeouts, 0u) << c.board;
-    expect_identical(solve_on_target(link, q, TargetMode::automatic, options()), expected);
+    test_support::expect_identical_solves(solve_on_target(link, q, TargetMode::automatic, options()), expected);
   }
 }
 

@@ -11,6 +11,7 @@
 #include "fixed/fixed_solve.h"
 #include "radbake/protocol/frame.h"
 #include "analytic/analytic_scenes.h"
+#include "support/identical_solves.h"
 #include "support/byte_fault_transport.h"
 #include "target/emulator_transport.h"
 #include "target/remote_solve.h"
@@ -40,15 +41,6 @@ FixedSolveResult in_process(const QuantisedScene& q) {
   return solve_fixed(q, o);
 }
 
-void expect_identical(const FixedSolveResult& remote, const FixedSolveResult& local) {
-  EXPECT_EQ(remote.radiosity_lsb, local.radiosity_lsb);
-  EXPECT_EQ(remote.report.shots, local.report.shots);
-  EXPECT_EQ(remote.report.emitted_power, local.report.emitted_power);
-  EXPECT_EQ(remote.report.unshot_power, local.report.unshot_power);
-  EXPECT_EQ(remote.report.residue_q16, local.report.residue_q16);
-  EXPECT_EQ(remote.report.stop, local.report.stop);
-}
-
 struct Case {
   const char* profile;  // 264k: 4096-byte payloads, resident; 16k: 512-byte payloads
   TargetMode mode;
@@ -64,7 +56,7 @@ TEST(NoisyLink, ByteFaultsUpToOnePercentEachWayGiveTheBitIdenticalSolve) {
       ByteFaultTransport noisy(emulator, each_fault(rate), 2026);
       TargetLink link(noisy);
       const std::uint16_t largest = link.handshake().max_payload;
-      expect_identical(solve_on_target(link, q, c.mode, options()), local);
+      test_support::expect_identical_solves(solve_on_target(link, q, c.mode, options()), local);
       const std::string what = std::string(c.profile) + " at " + std::to_string(rate);
       // The faults were there each way, in about the numbers asked for, and were got through (at
       // 10^-4 the short answers of a resident upload may see none).
@@ -301,7 +293,7 @@ TEST(NoisyLink, ARunThatArrivedThoughItsAnswersWereLostIsTakenAsDelivered) {
     EXPECT_EQ(damaging.damaged, c.count);
     EXPECT_EQ(link.stats().payload_shrinks, c.shrinks) << c.from;
     EXPECT_EQ(link.stats().refusals, 0u) << c.from;  // the target read every frame
-    expect_identical(remote.solve(options()), in_process(q));
+    test_support::expect_identical_solves(remote.solve(options()), in_process(q));
   }
 }
 
@@ -321,7 +313,7 @@ TEST(NoisyLink, PayloadsShrinkWhileDamagePersistsAndGrowBackAfterCleanRuns) {
     ++updates;
   }
   EXPECT_EQ(link.payload_budget(), largest) << updates << " clean uploads of the materials";
-  expect_identical(remote.solve(options()), in_process(q));
+  test_support::expect_identical_solves(remote.solve(options()), in_process(q));
 }
 
 }  // namespace

@@ -11,6 +11,7 @@
 #include "formfactor/raycast/raycast.h"
 #include "radbake/protocol/cobs.h"
 #include "analytic/analytic_scenes.h"
+#include "support/identical_solves.h"
 #include "support/faulty_transport.h"
 #include "target/emulator_transport.h"
 #include "transport/serial_transport.h"
@@ -22,16 +23,6 @@ namespace {
 using protocol::SolveMode;
 
 QuantisedScene scene(int n, int channels, std::uint32_t seed = 5) { return quantise(asymmetric_scene(n, channels, seed)); }
-
-void expect_identical(const FixedSolveResult& remote, const FixedSolveResult& local) {
-  EXPECT_EQ(remote.radiosity_lsb, local.radiosity_lsb);
-  EXPECT_EQ(remote.report.shots, local.report.shots);
-  EXPECT_EQ(remote.report.emitted_power, local.report.emitted_power);
-  EXPECT_EQ(remote.report.unshot_power, local.report.unshot_power);
-  EXPECT_EQ(remote.report.residue_q16, local.report.residue_q16);
-  EXPECT_EQ(remote.report.saturations, local.report.saturations);
-  EXPECT_EQ(remote.report.stop, local.report.stop);
-}
 
 constexpr double kTolerance = 1e-6;
 
@@ -64,7 +55,7 @@ TEST(RemoteSolve, BothModesOverPipesAreBitIdenticalToTheCoreInProcess) {
       link.handshake();
       RemoteScene remote(link, q, mode);
       EXPECT_EQ(remote.mode(), expected) << profile;
-      expect_identical(remote.solve(limits(kTolerance, 100000, lookahead)), local);
+      test_support::expect_identical_solves(remote.solve(limits(kTolerance, 100000, lookahead)), local);
       EXPECT_EQ(link.stats().retransmits, 0u);
     }
   }
@@ -78,7 +69,7 @@ TEST(RemoteSolve, StreamingWithLookaheadSendsTheFollowingColumnWhileTheTargetSho
     link.handshake();
     RemoteScene remote(link, q, TargetMode::streaming);
     const FixedSolveResult result = remote.solve(limits(kTolerance, 100000, lookahead));
-    expect_identical(result, in_process(q, lookahead));
+    test_support::expect_identical_solves(result, in_process(q, lookahead));
     // How many columns go ahead depends on timing (a target faster than the round trip shoots a
     // column it already holds and then asks for the next); at least the second shooter's does,
     // since the target answers the first column before shooting it. Without lookahead, none.
@@ -96,14 +87,14 @@ TEST(RemoteSolve, OverAPseudoTerminalAndOverTcpBothModesAreBitIdentical) {
       SerialTransport tty(SerialTarget{emulator.where()});
       TargetLink link(tty);
       EXPECT_EQ(link.handshake().link, protocol::LinkKind::uart);
-      expect_identical(solve_on_target(link, q, TargetMode::automatic, limits()), local);
+      test_support::expect_identical_solves(solve_on_target(link, q, TargetMode::automatic, limits()), local);
     }
     {
       AnnouncedEmulator emulator("tcp:0", {"--profile", profile});
       TcpTransport tcp(TcpTarget{"127.0.0.1", static_cast<std::uint16_t>(std::stoi(emulator.where()))});
       TargetLink link(tcp);
       EXPECT_EQ(link.handshake().link, protocol::LinkKind::byte_stream);
-      expect_identical(solve_on_target(link, q, TargetMode::automatic, limits()), local);
+      test_support::expect_identical_solves(solve_on_target(link, q, TargetMode::automatic, limits()), local);
     }
   }
 }
@@ -142,7 +133,7 @@ TEST(RemoteSolve, InjectedFaultsStillGiveTheBitIdenticalResult) {
     testing::FaultyTransport faulty(emulator, {0.02, 0.02, 0.02, 0.02, 0.02}, 1234);
     TargetLink link(faulty, {std::chrono::milliseconds(40), 20});
     link.handshake();
-    expect_identical(solve_on_target(link, q, TargetMode::automatic, limits()), local);
+    test_support::expect_identical_solves(solve_on_target(link, q, TargetMode::automatic, limits()), local);
     const testing::FaultCounts& c = faulty.counts();
     // Every kind of fault happened, at about the rate asked for, and was recovered from.
     for (int n : {c.dropped, c.corrupted, c.duplicated, c.delayed, c.truncated}) EXPECT_GE(n, c.frames / 100) << profile;
@@ -197,7 +188,7 @@ TEST(RemoteSolve, ATargetThatResetsIsDetectedAndTheSessionRestarted) {
   target.reboot();
   EXPECT_THROW(before.solve(limits()), TargetResetError);
   target.reboot();
-  expect_identical(solve_on_target(link, q, TargetMode::automatic, limits()), local);
+  test_support::expect_identical_solves(solve_on_target(link, q, TargetMode::automatic, limits()), local);
 }
 
 TEST(RemoteSolve, AMaterialChangeOnAResidentTargetSendsNoFormFactors) {
@@ -208,7 +199,7 @@ TEST(RemoteSolve, AMaterialChangeOnAResidentTargetSendsNoFormFactors) {
   link.handshake();
   RemoteScene remote(link, first);
   ASSERT_EQ(remote.mode(), SolveMode::resident);
-  expect_identical(remote.solve(limits()), in_process(first));
+  test_support::expect_identical_solves(remote.solve(limits()), in_process(first));
 
   for (double& r : p.reflectance) r *= 0.8;
   p.emission[1] = 2.5;
@@ -218,7 +209,7 @@ TEST(RemoteSolve, AMaterialChangeOnAResidentTargetSendsNoFormFactors) {
   const auto column_bytes = link.stats().bytes_by_request.at(protocol::MessageType::column);
   const auto patch_bytes = link.stats().bytes_by_request.at(protocol::MessageType::patches);
   remote.update_materials(second);
-  expect_identical(remote.solve(limits()), in_process(second));
+  test_support::expect_identical_solves(remote.solve(limits()), in_process(second));
   EXPECT_EQ(link.stats().bytes_by_request.at(protocol::MessageType::column), column_bytes);
   EXPECT_EQ(link.stats().bytes_by_request.at(protocol::MessageType::patches), 2 * patch_bytes);
   EXPECT_GE(column_bytes, 50u * 50u * 2u);  // the matrix, which the re-solve did not send again
@@ -269,7 +260,7 @@ TEST(RemoteSolve, ZeroRunsGiveTheBitIdenticalSolveOfAnOccludedScene) {
         TargetLink link(emulator);
         link.handshake();
         RemoteScene remote(link, q, TargetMode::automatic, encoding);
-        expect_identical(remote.solve(limits()), local);
+        test_support::expect_identical_solves(remote.solve(limits()), local);
       }
     }
   }
