@@ -7,6 +7,7 @@ bool BakeReport::reuse_solve_of(const nlohmann::json& previous) {
     const nlohmann::json& ff = previous.at("form_factors");
     ff.get_to(form_factors);
     ff.at("quantisation").get_to(quantisation);
+    ff.at("normalisation").get_to(normalisation);
     previous.at("target").get_to(target);
     previous.at("solve").get_to(solve);
     previous.at("link").get_to(link);
@@ -24,6 +25,7 @@ nlohmann::json BakeReport::to_json() const {
   nlohmann::json j{{"scene", scene}, {"quality", quality}, {"form_factors", form_factors}, {"target", target}, {"solve", solve},
                    {"link", link},   {"display", display}};
   j["form_factors"]["quantisation"] = quantisation;
+  j["form_factors"]["normalisation"] = normalisation;
   j.update(stages.to_json());
   return j;
 }
@@ -35,6 +37,7 @@ BakeReport BakeReport::from_json(const nlohmann::json& report) {
   const nlohmann::json& ff = report.at("form_factors");
   ff.get_to(r.form_factors);
   ff.at("quantisation").get_to(r.quantisation);
+  ff.at("normalisation").get_to(r.normalisation);
   report.at("target").get_to(r.target);
   report.at("solve").get_to(r.solve);
   report.at("link").get_to(r.link);

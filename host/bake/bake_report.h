@@ -21,7 +21,8 @@ struct BakeReport {
   std::string quality;  // the preset's name
   // The solve's sections: this bake's, or those of the folder's last bake when its solve is reused.
   FormFactorReport form_factors;
-  QuantisationReport quantisation;  // written inside "form_factors"
+  QuantisationReport quantisation;    // written inside "form_factors"
+  NormalisationReport normalisation;  // written inside "form_factors"
   TargetReport target;
   SolveReport solve;
   LinkReport link;

@@ -64,6 +64,8 @@ std::vector<glm::dvec3> solve_afresh(const MeshedBake& b, std::unique_ptr<Reside
                                               .method_key = ff.method_key,
                                               .stats = ff.stats});
   report.quantisation = q.report;
+  report.normalisation = q.normalisation;
+  if (!q.normalisation.warning.empty()) warnings.push_back(q.normalisation.warning);
   report.stages.add("quantise", true, seconds_since(start));
 
   start = Clock::now();

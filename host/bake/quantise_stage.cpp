@@ -1,5 +1,6 @@
 #include "bake/quantise_stage.h"
 
+#include <cstdio>
 #include <stdexcept>
 
 #include "bake/solve_problem.h"
@@ -22,11 +23,34 @@ QuantisedScene quantise_for_target(const RadiosityProblem& problem, const Quanti
   }
 }
 
+std::string normalisation_warning(const RowNormalisation& n) {
+  if (n.rows == 0) return "";
+  char text[320];
+  std::snprintf(text, sizeof text,
+                "form factors: %u row%s summed above 1 (at most %.6g), an estimation error no scene can have: scaled to 1, "
+                "removing %.3g %% of the energy the rows carry; reciprocity moved by at most %.3g %%",
+                n.rows, n.rows == 1 ? "" : "s", n.max_row_sum_before, 100.0 * n.removed_energy_fraction,
+                100.0 * n.max_reciprocity_change);
+  return text;
+}
+
 }  // namespace
 
+void to_json(nlohmann::json& j, const NormalisationReport& r) {
+  j = r.rows;
+  j["warning"] = r.warning;
+}
+
+void from_json(const nlohmann::json& j, NormalisationReport& r) {
+  r.rows = j.get<RowNormalisation>();
+  r.warning = j.at("warning").get<std::string>();
+}
+
 QuantiseStageResult run_quantise_stage(const QuantiseStageInput& in) {
-  const RadiosityProblem problem = solve_problem(in.scene, in.mesh, in.form_factors, in.solved);
-  QuantiseStageResult r{quantise_for_target(problem, in), problem.channel_count, {}};
+  RadiosityProblem problem = solve_problem(in.scene, in.mesh, in.form_factors, in.solved);
+  const RowNormalisation normalised = normalise_rows(problem);
+  QuantiseStageResult r{
+      quantise_for_target(problem, in), problem.channel_count, {}, {normalised, normalisation_warning(normalised)}};
   const QuantisedScene& q = r.quantised;
   r.report = {.bits = in.form_factor_bits,
               .max_column_energy_error = q.max_column_energy_error,

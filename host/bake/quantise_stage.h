@@ -1,6 +1,8 @@
 // The quantise stage: the radiosity system of the patches that are solved, in the target's fixed
-// point (fixed/quantise.h). Its report part is report.json's "form_factors"."quantisation": what
-// quantising cost.
+// point (fixed/quantise.h). Its report parts are report.json's "form_factors"."quantisation": what
+// quantising cost, and "form_factors"."normalisation": the rows above 1 it brought down first
+// (problem/row_normalise.h). It normalises here, not in the form-factor stage, so the cache keeps
+// the method's own estimate and a material change re-solves without recomputing the geometry.
 #pragma once
 
 #include <cstdint>
@@ -12,10 +14,24 @@
 #include "fixed/quantise.h"
 #include "formfactor/matrix_stats.h"
 #include "formfactor/patch_geometry.h"
+#include "problem/row_normalise.h"
 #include "scene/mesher.h"
 #include "scene/scene.h"
 
+namespace radbake {
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(RowNormalisation, rows, max_row_sum_before, max_row_sum_after, max_excess,
+                                   removed_energy_fraction, max_reciprocity_change)
+}  // namespace radbake
+
 namespace radbake::bake {
+
+// The rows brought down, and the warning a bake gives when there were any (empty when none).
+struct NormalisationReport {
+  RowNormalisation rows;
+  std::string warning;
+};
+void to_json(nlohmann::json& j, const NormalisationReport& r);
+void from_json(const nlohmann::json& j, NormalisationReport& r);  // throws nlohmann::json::exception
 
 struct QuantisationReport {
   int bits = 0;
@@ -36,6 +52,7 @@ struct QuantiseStageResult {
   QuantisedScene quantised;
   int channel_count = 0;  // of the system: 1 for a grey mesh, else 3
   QuantisationReport report;
+  NormalisationReport normalisation;
 };
 
 struct QuantiseStageInput {

@@ -51,6 +51,7 @@ SceneReport scene_report(const std::filesystem::path& file, const LoadedScene& l
   r.patches = mesh.patches.size();
   r.channels = mesh.channel_count();
   r.warnings = loaded.warnings;
+  r.reflectance_ceiling = scene::LoadOptions{}.max_reflectance;  // what run_load_stage clamped to
   for (int s : mesh.occluder_surfaces)
     r.surfaces_dropped.push_back(
         {scene.surfaces.at(static_cast<std::size_t>(s)).name, "neither reflects nor emits: blocks light only, not solved"});
@@ -70,6 +71,7 @@ void to_json(nlohmann::json& j, const SceneReport& r) {
        {"patches", r.patches},
        {"channels", r.channels},
        {"warnings", r.warnings},
+       {"reflectance_ceiling", r.reflectance_ceiling},
        {"surfaces_dropped", dropped},
        {"patches_solved", r.patches_solved}};
   if (r.culled) j["culled"] = *r.culled;
@@ -78,7 +80,7 @@ void to_json(nlohmann::json& j, const SceneReport& r) {
 void from_json(const nlohmann::json& j, SceneReport& r) {
   read_keys(j, "file", r.file, "surfaces", r.surfaces, "occluder_surfaces", r.occluder_surfaces, "occluder_faces",
             r.occluder_faces, "patch_size", r.patch_size, "patches", r.patches, "channels", r.channels, "warnings", r.warnings,
-            "patches_solved", r.patches_solved);
+            "reflectance_ceiling", r.reflectance_ceiling, "patches_solved", r.patches_solved);
   read_keys(j.at("units"), "metres_per_unit", r.metres_per_unit, "source", r.units_source);
   r.surfaces_dropped.clear();
   for (const nlohmann::json& d : j.at("surfaces_dropped")) {

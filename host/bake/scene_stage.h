@@ -49,6 +49,7 @@ struct SceneReport {
   std::size_t patches = 0;
   int channels = 0;
   std::vector<std::string> warnings;
+  double reflectance_ceiling = 0;  // scene::kReflectanceCeiling: reflectance above it was clamped (warnings say which)
   std::vector<DroppedSurface> surfaces_dropped;
   std::size_t patches_solved = 0;
   std::optional<CullReport> culled;  // when this bake culled (not when it reused a solve)

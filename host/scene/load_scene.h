@@ -12,7 +12,7 @@
 //   them); a coordinate that is NaN or infinite (tinyobjloader reads "nan" as 0); a face that
 //   crosses itself; a material value that is not a number; a scene with no face, none with an
 //   area, or nothing but occluders.
-// - Fixed: a reflectance channel ≥ 1 (or ≥ max_reflectance) is clamped to max_reflectance, naming
+// - Fixed: a reflectance channel above max_reflectance (kReflectanceCeiling) is clamped to it, naming
 //   the material — ρ = 1 makes a closed scene's system singular and an iterative solve diverge;
 //   negative values are clamped to 0. A non-planar polygon (a vertex farther than the tolerance from
 //   its mean plane) is split into triangles, a quad along the diagonal whose triangles fold least
@@ -46,11 +46,19 @@
 
 namespace radbake::scene {
 
+// The reflectance ceiling. Southwell shoots the patch with the most unshot power, at least U/n of
+// the unshot total U, and a shot leaves at most g = max ρ·r of what it shoots (r ≤ 1 the row sum),
+// so U falls at least by (1 − (1 − g)/n) a shot: n·ln(1/tol)/(1 − g) shots reach the tolerance.
+// At 0.98 that is 576 shots a patch at tol 1e-5 (high), 461 at 1e-4, 346 at 1e-3; at 0.999 it was
+// 11,513 (README "Reflectance ceiling"). White paint reflects about 0.8 to 0.9: no real wall is
+// clamped, only the Kd 1 1 1 of exported files.
+inline constexpr double kReflectanceCeiling = 0.98;
+
 struct LoadOptions {
   // Metres per scene unit (--units); empty: the format's (glTF) or a guess from the extent (OBJ).
   std::optional<double> metres_per_unit;
-  // Reflectance at or above this is clamped to it (with a warning): never 1, never more.
-  double max_reflectance = 0.999;
+  // Reflectance above this is clamped to it (with a warning): never 1, never more.
+  double max_reflectance = kReflectanceCeiling;
   // Reflectance (grey) of the material given to faces that have none.
   double default_reflectance = 0.5;
   // Relative to the scene's extent: points closer than this are welded, a polygon whose vertices

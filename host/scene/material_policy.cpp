@@ -33,13 +33,15 @@ void apply_material_policy(std::vector<RawMaterial>& materials, const std::vecto
       throw SceneError(raw.file, raw.line, name + ": emission " + rgb(mat.emission) + " is not a number");
 
     const glm::dvec3 clamped = glm::clamp(mat.reflectance, glm::dvec3(0.0), glm::dvec3(max_reflectance));
-    if (glm::any(glm::greaterThanEqual(mat.reflectance, glm::dvec3(max_reflectance)))) {
-      // ρ ≥ 1 reflects at least what arrives: a closed scene's system is singular, iteration diverges.
+    if (glm::any(glm::greaterThan(mat.reflectance, glm::dvec3(max_reflectance)))) {
+      // ρ ≥ 1 reflects at least what arrives: a closed scene's system is singular, iteration diverges;
+      // the ceiling below 1 bounds the shots to the tolerance (load_scene.h, kReflectanceCeiling).
       char limit[32];
       std::snprintf(limit, sizeof limit, "%.6g", max_reflectance);
       out.push_back({raw.file, raw.line, Action::fixed,
-                     name + ": reflectance " + rgb(mat.reflectance) + " has a channel of " + limit +
-                         " or more, which would reflect all light and never converge; clamped to " + rgb(clamped) + unused});
+                     name + ": reflectance " + rgb(mat.reflectance) + " is above the reflectance ceiling " + limit +
+                         ", which bounds the shots a solve needs (at 1 it would never converge); clamped to " + rgb(clamped) +
+                         unused});
     }
     if (glm::any(glm::lessThan(mat.reflectance, glm::dvec3(0.0)))) {
       out.push_back({raw.file, raw.line, Action::fixed,

@@ -43,11 +43,11 @@ TEST(CornellBoxObj, MaterialsAsTheMtlGivesThemWithKdOfOneClamped) {
   EXPECT_EQ(scene.materials[0].name, "white");
   EXPECT_TRUE(testing::near_rgb(scene.materials[0].reflectance, glm::dvec3(0.8)));
   EXPECT_EQ(scene.materials[1].name, "red");
-  EXPECT_TRUE(testing::near_rgb(scene.materials[1].reflectance, glm::dvec3(0.999, 0.0, 0.0)));  // Kd 1 0 0 in the file
+  EXPECT_TRUE(testing::near_rgb(scene.materials[1].reflectance, glm::dvec3(0.98, 0.0, 0.0)));  // Kd 1 0 0 in the file
   EXPECT_EQ(scene.materials[2].name, "green");
   EXPECT_TRUE(testing::near_rgb(scene.materials[2].reflectance, glm::dvec3(0.05, 0.8, 0.05)));
   EXPECT_EQ(scene.materials[3].name, "blue");
-  EXPECT_TRUE(testing::near_rgb(scene.materials[3].reflectance, glm::dvec3(0.0, 0.0, 0.999)));
+  EXPECT_TRUE(testing::near_rgb(scene.materials[3].reflectance, glm::dvec3(0.0, 0.0, 0.98)));
   EXPECT_EQ(scene.materials[4].name, "light");
   EXPECT_TRUE(testing::near_rgb(scene.materials[4].emission, glm::dvec3(340000.0, 190000.0, 100000.0)));
   for (const Material& m : scene.materials) {
@@ -60,7 +60,7 @@ TEST(CornellBoxObj, KdOfOneIsReportedNamingTheMaterialAndItsLine) {
   ASSERT_EQ(red.size(), 1u) << listing(box().warnings);
   EXPECT_NE(red[0].file.find("cornell_box.mtl"), std::string::npos);
   EXPECT_EQ(red[0].line, 10);
-  EXPECT_NE(red[0].message.find("clamped to (0.999, 0, 0)"), std::string::npos) << red[0].message;
+  EXPECT_NE(red[0].message.find("clamped to (0.98, 0, 0)"), std::string::npos) << red[0].message;
   const auto blue = find(box().warnings, Action::fixed, "material 'blue'");
   ASSERT_EQ(blue.size(), 1u);
   EXPECT_NE(blue[0].message.find("no face uses it"), std::string::npos);

@@ -272,7 +272,7 @@ TEST(Gltf, WhiteBaseColourIsClampedAndAMissingMaterialGetsTheDefault) {
   m.materials[0].pbrMetallicRoughness.baseColorFactor = {1.0, 1.0, 1.0, 1.0};  // glTF's default white
   m.meshes[0].primitives[1].material = -1;
   const LoadResult r = load_scene(write_model(m, "white.glb", true));
-  EXPECT_EQ(r.scene.materials[0].reflectance, glm::dvec3(0.999));
+  EXPECT_EQ(r.scene.materials[0].reflectance, glm::dvec3(0.98));
   EXPECT_EQ(find(r.warnings, Action::fixed, "material 'floor': reflectance (1, 1, 1)").size(), 1u) << listing(r.warnings);
   EXPECT_EQ(find(r.warnings, Action::fixed, "2 faces have no material").size(), 1u);
   EXPECT_EQ(r.scene.materials.back().name, "default");

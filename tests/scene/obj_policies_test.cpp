@@ -131,7 +131,7 @@ TEST(ObjPolicies, ReflectanceAtOrAboveTheLimitIsClampedNeverPassedOn) {
                            "# a comment\nnewmtl hot\nKd 1.5 0.9995 -0.25\nKe 2 -1 0\n");
   const LoadResult r = load_scene(w.obj);
   ASSERT_EQ(r.scene.materials.size(), 1u);
-  EXPECT_EQ(r.scene.materials[0].reflectance, glm::dvec3(0.999, 0.999, 0.0));
+  EXPECT_EQ(r.scene.materials[0].reflectance, glm::dvec3(0.98, 0.98, 0.0));
   EXPECT_EQ(r.scene.materials[0].emission, glm::dvec3(2.0, 0.0, 0.0));
   const auto high = find(r.warnings, Action::fixed, "material 'hot': reflectance (1.5, 0.9995, -0.25)");
   ASSERT_EQ(high.size(), 1u) << listing(r.warnings);
