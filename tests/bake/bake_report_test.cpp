@@ -15,7 +15,7 @@ const char* const kFullReport = R"({
   "scene": {
     "file": "room.obj", "units": {"metres_per_unit": 0.001, "source": "option"},
     "surfaces": 9, "occluder_surfaces": 1, "occluder_faces": 12, "patch_size": 70.5, "patches": 534, "channels": 3,
-    "warnings": ["room.obj:4: a warning"],
+    "warnings": ["room.obj:4: a warning"], "reflectance_ceiling": 0.98,
     "surfaces_dropped": [{"surface": "glass", "reason": "neither reflects nor emits: blocks light only, not solved"}],
     "patches_solved": 526,
     "culled": {"patches": 8, "area": 0.25, "reason": "see no other patch: nothing can light them and nothing sees them",
@@ -27,7 +27,9 @@ const char* const kFullReport = R"({
     "row_sum": {"min": 0.5, "mean": 0.75, "max": 1.0}, "max_reciprocity_error": 1e-09, "zero_fraction": 0.3,
     "quantisation": {"bits": 16, "max_column_energy_error": 1e-05, "zeroed_form_factors": 17, "zero_fraction": 0.01,
                      "energy_error_fraction": 0.002, "energy_error_abs_fraction": 0.003, "zeroed_energy_fraction": 0.004,
-                     "zeroed_emitters": 1, "zeroed_emission_fraction": 0.005, "max_row_sum": 0.99, "max_reflectance_error": 0.006}
+                     "zeroed_emitters": 1, "zeroed_emission_fraction": 0.005, "max_row_sum": 0.99, "max_reflectance_error": 0.006},
+    "normalisation": {"rows": 3, "max_row_sum_before": 1.002, "max_row_sum_after": 1.0, "max_excess": 0.002,
+                      "removed_energy_fraction": 1e-05, "max_reciprocity_change": 0.002, "warning": "form factors: 3 rows"}
   },
   "target": {"spec": "qemu:m3", "name": "qemu-m3", "firmware": "0.1.0", "build": "89abcdef", "arena_bytes": 40960,
              "max_payload": 512, "mode": "resident", "form_factors_resent": false},

@@ -16,6 +16,7 @@
 #include "formfactor/cull.h"
 #include "formfactor/from_mesh.h"
 #include "formfactor/method.h"
+#include "problem/row_normalise.h"
 #include "scene/load_scene.h"
 #include "target/qemu_target.h"
 #include "bake_folder.h"
@@ -82,7 +83,8 @@ TEST(Bake, WritesTheTablesAndMatchesTheInProcessFirmwareBitForBit) {
   const FormFactorScene ff_scene = form_factor_scene(mesh);
   const FormFactorMatrix f = compute_form_factors(ff_scene, m);
   const std::vector<int> all = cull_unseen_patches(ff_scene, f).kept;
-  const RadiosityProblem problem = solve_problem(loaded.scene, mesh, f, all);
+  RadiosityProblem problem = solve_problem(loaded.scene, mesh, f, all);
+  normalise_rows(problem);  // as the quantise stage does: rows above 1 scaled to 1
   FixedSolveOptions fo;
   fo.tolerance = preset(Quality::normal).tolerance;
   fo.lookahead = true;
