@@ -23,17 +23,23 @@ add_subdirectory(shared)
 add_subdirectory(firmware)
 add_subdirectory(boards)
 
-if(RADBAKE_BUILD_FUZZERS)
-  add_subdirectory(tests/fuzz)
-endif()
-
 if(RADBAKE_BUILD_HOST)
+  if(RADBAKE_BUILD_TESTS)
+    # Before host/, although its folders register no tests since they moved to tests/: CMake writes
+    # each folder's CTestTestfile only where testing is on, so a build tree from before the move
+    # would otherwise keep running the old test binaries registered in build/*/host/.
+    enable_testing()
+  endif()
   add_subdirectory(host)
   if(RADBAKE_BUILD_TESTS)
-    enable_testing()
     add_subdirectory(tests)
   endif()
   if(RADBAKE_BUILD_BENCHMARKS)
     add_subdirectory(bench)
   endif()
+endif()
+
+# After host/: the host's fuzz targets link its libraries.
+if(RADBAKE_BUILD_FUZZERS)
+  add_subdirectory(tests/fuzz)
 endif()
