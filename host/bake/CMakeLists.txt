@@ -6,6 +6,7 @@ add_library(radbake_bake STATIC
   resolved_settings.cpp
   solve_problem.cpp
   target_connection.cpp
+  capacity_check.cpp
   bake_state.cpp
   stage_rule.cpp
   stage_log.cpp

@@ -11,6 +11,10 @@ bool BakeReport::reuse_solve_of(const nlohmann::json& previous) {
     previous.at("solve").get_to(solve);
     previous.at("link").get_to(link);
     scene.patches_solved = previous.at("scene").value("patches_solved", scene.patches);
+    // The same geometry, so the same surfaces: their culled counts are the reused cull's.
+    const auto last = previous.at("surfaces").get<std::vector<SurfaceReport>>();
+    if (last.size() != surfaces.size()) return false;
+    for (std::size_t i = 0; i < last.size(); ++i) surfaces[i].culled = last[i].culled;
   } catch (const nlohmann::json::exception&) {
     return false;
   }
@@ -21,8 +25,8 @@ bool BakeReport::reuse_solve_of(const nlohmann::json& previous) {
 }
 
 nlohmann::json BakeReport::to_json() const {
-  nlohmann::json j{{"scene", scene}, {"quality", quality}, {"form_factors", form_factors}, {"target", target}, {"solve", solve},
-                   {"link", link},   {"display", display}};
+  nlohmann::json j{{"scene", scene},   {"surfaces", surfaces}, {"quality", quality}, {"form_factors", form_factors},
+                   {"target", target}, {"solve", solve},       {"link", link},       {"display", display}};
   j["form_factors"]["quantisation"] = quantisation;
   j.update(stages.to_json());
   return j;
@@ -31,6 +35,7 @@ nlohmann::json BakeReport::to_json() const {
 BakeReport BakeReport::from_json(const nlohmann::json& report) {
   BakeReport r;
   report.at("scene").get_to(r.scene);
+  report.at("surfaces").get_to(r.surfaces);
   report.at("quality").get_to(r.quality);
   const nlohmann::json& ff = report.at("form_factors");
   ff.get_to(r.form_factors);

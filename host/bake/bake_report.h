@@ -3,6 +3,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -18,7 +19,8 @@ namespace radbake::bake {
 
 struct BakeReport {
   SceneReport scene;
-  std::string quality;  // the preset's name
+  std::vector<SurfaceReport> surfaces;  // culled: this bake's cull, or the last bake's with its solve
+  std::string quality;                  // the preset's name
   // The solve's sections: this bake's, or those of the folder's last bake when its solve is reused.
   FormFactorReport form_factors;
   QuantisationReport quantisation;  // written inside "form_factors"

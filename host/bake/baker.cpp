@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "bake/bake_state.h"
+#include "bake/capacity_check.h"
 #include "bake/patch_table.h"
 #include "bake/resolved_settings.h"
 #include "bake/solve_problem.h"
@@ -40,6 +41,10 @@ std::vector<glm::dvec3> solve_afresh(const MeshedBake& b, std::unique_ptr<Reside
     };
   };
   const scene::PatchMesh& mesh = b.meshed.mesh;
+  // A scene the target cannot hold is refused now, from the mesh and the handshake, not after the
+  // form factors; the connection is the one the solve then uses.
+  const TargetChoice target{o.target, o.emulator_args, o.count_instructions};
+  check_capacity(connect_target(resident, target, target_identity(o)).hello(), mesh, o.mode);
   const FormFactorStageResult ff = run_form_factor_stage(mesh, b.meshed.form_factor_scene,
                                                          {.method = b.settings.form_factors,
                                                           .use_cache = o.use_cache,
@@ -53,6 +58,8 @@ std::vector<glm::dvec3> solve_afresh(const MeshedBake& b, std::unique_ptr<Reside
   const std::vector<int>& solved = ff.cull->kept;
   report.scene.patches_solved = solved.size();
   report.scene.culled = cull_report(*ff.cull, b.scene);
+  for (const CulledSurfaceReport& c : report.scene.culled->by_surface)
+    report.surfaces.at(static_cast<std::size_t>(c.surface)).culled = static_cast<std::size_t>(c.patches);
   if (solved.empty()) throw std::invalid_argument(o.scene.string() + ": no patch sees another: nothing to solve");
 
   auto start = Clock::now();
@@ -68,7 +75,7 @@ std::vector<glm::dvec3> solve_afresh(const MeshedBake& b, std::unique_ptr<Reside
 
   start = Clock::now();
   const SolveStageResult s = run_solve_stage(resident,
-                                             {.target = {o.target, o.emulator_args, o.count_instructions},
+                                             {.target = target,
                                               .identity = target_identity(o),
                                               .mode = o.mode,
                                               .geometry_key = b.geometry_key,
@@ -110,6 +117,7 @@ BakeResult Baker::bake(const BakeOptions& o) {
   throw_if_interrupted();
   result.warnings = loaded.warnings;
   report.scene = scene_report(o.scene, loaded, mesh, settings.patch_size);
+  report.surfaces = surface_reports(scene, mesh);
   report.quality = to_string(o.quality);
 
   // The output folder first: an unwritable one fails before the expensive stages.

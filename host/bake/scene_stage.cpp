@@ -58,6 +58,30 @@ SceneReport scene_report(const std::filesystem::path& file, const LoadedScene& l
   return r;
 }
 
+std::vector<SurfaceReport> surface_reports(const scene::Scene& scene, const scene::PatchMesh& mesh) {
+  std::vector<SurfaceReport> out;
+  for (std::size_t i = 0; i < scene.surfaces.size(); ++i) {
+    const scene::Surface& s = scene.surfaces[i];
+    out.push_back({.index = static_cast<int>(i),
+                   .name = s.name,
+                   .material = scene.materials.at(static_cast<std::size_t>(s.material)).name,
+                   .area = s.area});
+  }
+  for (const scene::Patch& p : mesh.patches) ++out.at(static_cast<std::size_t>(p.surface)).elements;
+  for (int s : mesh.occluder_surfaces) out.at(static_cast<std::size_t>(s)).dropped = true;
+  return out;
+}
+
+void to_json(nlohmann::json& j, const SurfaceReport& r) {
+  j = {{"index", r.index},       {"name", r.name},     {"material", r.material}, {"area", r.area},
+       {"elements", r.elements}, {"culled", r.culled}, {"dropped", r.dropped}};
+}
+
+void from_json(const nlohmann::json& j, SurfaceReport& r) {
+  read_keys(j, "index", r.index, "name", r.name, "material", r.material, "area", r.area, "elements", r.elements, "culled",
+            r.culled, "dropped", r.dropped);
+}
+
 void to_json(nlohmann::json& j, const SceneReport& r) {
   nlohmann::json dropped = nlohmann::json::array();
   for (const DroppedSurface& d : r.surfaces_dropped) dropped.push_back({{"surface", d.surface}, {"reason", d.reason}});

@@ -56,6 +56,23 @@ struct SceneReport {
 void to_json(nlohmann::json& j, const SceneReport& r);
 void from_json(const nlohmann::json& j, SceneReport& r);  // throws nlohmann::json::exception
 
+// One surface of the scene as the file names it (the OBJ object or group, the glTF node or mesh):
+// report.json's "surfaces", one per scene surface, by its index (patches.csv's surface column).
+struct SurfaceReport {
+  int index = 0;
+  std::string name;
+  std::string material;      // the material's name
+  double area = 0;           // scene units²
+  std::size_t elements = 0;  // its patches in the mesh (0 when dropped)
+  std::size_t culled = 0;    // of those, culled before the solve (they see nothing)
+  bool dropped = false;      // neither reflects nor emits: an occluder, not solved
+};
+void to_json(nlohmann::json& j, const SurfaceReport& r);
+void from_json(const nlohmann::json& j, SurfaceReport& r);  // throws nlohmann::json::exception
+
+// Every surface, culled counts 0 (the bake fills them from the cull, or a reuse from the last report).
+std::vector<SurfaceReport> surface_reports(const scene::Scene& scene, const scene::PatchMesh& mesh);
+
 SceneReport scene_report(const std::filesystem::path& file, const LoadedScene& loaded, const scene::PatchMesh& mesh,
                          double patch_size);
 

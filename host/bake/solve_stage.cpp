@@ -32,12 +32,18 @@ InstructionsReport instructions_report(const ShotInstructions& counted, int icou
 
 }  // namespace
 
-SolveStageResult run_solve_stage(std::unique_ptr<ResidentTarget>& resident, const SolveStageInput& in, QuantisedScene quantised) {
-  if (!resident || resident->identity != in.identity) {
+TargetConnection& connect_target(std::unique_ptr<ResidentTarget>& resident, const TargetChoice& target,
+                                 const std::string& identity) {
+  if (!resident || resident->identity != identity) {
     resident = std::make_unique<ResidentTarget>();
-    resident->identity = in.identity;
-    resident->connection = std::make_unique<TargetConnection>(in.target);
+    resident->identity = identity;
+    resident->connection = std::make_unique<TargetConnection>(target);
   }
+  return *resident->connection;
+}
+
+SolveStageResult run_solve_stage(std::unique_ptr<ResidentTarget>& resident, const SolveStageInput& in, QuantisedScene quantised) {
+  connect_target(resident, in.target, in.identity);
   ResidentTarget& r = *resident;
   TargetLink& link = r.connection->link();
   const LinkStats before = link.stats();

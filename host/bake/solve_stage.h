@@ -82,7 +82,12 @@ struct SolveStageResult {
   LinkReport link;
 };
 
-// Connects when `resident` holds no target or another one; a counting target is ended after the
+// The target `resident` holds when it is `identity`'s, else a new connection (its handshake done):
+// how a bake learns the target's capacity before the form factors. Throws what TargetConnection throws.
+TargetConnection& connect_target(std::unique_ptr<ResidentTarget>& resident, const TargetChoice& target,
+                                 const std::string& identity);
+
+// Connects (connect_target) when `resident` holds no target or another one; a counting target is ended after the
 // solve (to complete its counts) and `resident` is left empty. Throws what the connection and the
 // remote solve throw (TransportError, std::runtime_error).
 SolveStageResult run_solve_stage(std::unique_ptr<ResidentTarget>& resident, const SolveStageInput& input,

@@ -8,7 +8,8 @@
 namespace radbake::bench {
 
 namespace {
-// The columns of patches.csv (bake/patch_table.h) the bench reads, by position.
+// The columns of patches.csv (bake/patch_table.h) the bench reads, by position: the numbers, then
+// the surface's name (text, last), which it does not read.
 constexpr int kColumns = 18;
 constexpr int kSurface = 1, kArea = 2, kCentroid = 3, kRadiosity = 15;
 constexpr const char* kHeaderStart = "id,surface,area,cx,cy,cz,";
@@ -25,7 +26,7 @@ PatchField read_patch_field(const std::filesystem::path& patches_csv) {
     if (line.empty()) continue;
     std::vector<double> v;
     std::stringstream cells(line);
-    for (std::string cell; std::getline(cells, cell, ',');) {
+    for (std::string cell; static_cast<int>(v.size()) < kColumns && std::getline(cells, cell, ',');) {
       try {
         std::size_t used = 0;
         v.push_back(std::stod(cell, &used));

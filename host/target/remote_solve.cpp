@@ -14,6 +14,8 @@ namespace {
 using protocol::MessageType;
 using protocol::SolveMode;
 
+constexpr std::uint32_t kMaxPatches = 65535;  // a patch count is a u16 on the wire
+
 template <typename Message>
 std::vector<std::uint8_t> payload_of(const Message& m) {
   std::vector<std::uint8_t> out(64);
@@ -30,21 +32,46 @@ protocol::StatusReply status_of(const Answer& a) {
 
 }  // namespace
 
-SolveMode choose_mode(const protocol::HelloReply& target, std::uint16_t n, std::uint8_t channels, TargetMode requested) {
-  const std::size_t resident = fw::session_arena_bytes(SolveMode::resident, n, channels);
-  const std::size_t streaming = fw::session_arena_bytes(SolveMode::streaming, n, channels);
+std::uint16_t largest_scene(std::uint32_t arena_bytes, std::uint8_t channels, TargetMode requested) {
+  const SolveMode mode = requested == TargetMode::resident ? SolveMode::resident : SolveMode::streaming;
+  const auto fits = [&](std::uint32_t n) {
+    const std::size_t bytes = fw::session_arena_bytes(mode, static_cast<std::uint16_t>(n), channels);
+    return bytes != 0 && bytes <= arena_bytes;
+  };
+  // The bytes grow with the count: bisect for the last count that fits (at most 17 steps).
+  std::uint32_t lo = 0, hi = kMaxPatches;  // lo fits (0 trivially), hi + 1 does not
+  if (fits(hi)) return static_cast<std::uint16_t>(hi);
+  while (hi - lo > 1) {
+    const std::uint32_t mid = lo + (hi - lo) / 2;
+    (fits(mid) ? lo : hi) = mid;
+  }
+  return static_cast<std::uint16_t>(lo);
+}
+
+SolveMode choose_mode(const protocol::HelloReply& target, std::size_t n, std::uint8_t channels, TargetMode requested) {
   const std::string name = target.target_name;
   if (channels > target.max_channels)
     throw std::runtime_error("target '" + name + "' solves at most " + std::to_string(target.max_channels) + " channels");
+  const std::string scene = std::to_string(n) + " patches and " + std::to_string(channels) + " channels";
+  const std::uint16_t most = largest_scene(target.arena_bytes, channels, requested);
+  const std::string largest = "; the most it takes is " + std::to_string(most) + " patches";
+  if (n > kMaxPatches)
+    throw CapacityError(
+        "a scene of " + scene + " is more than the " + std::to_string(kMaxPatches) + " patches a target addresses" + largest, 0,
+        target.arena_bytes, most);
+  const auto count = static_cast<std::uint16_t>(n);
+  const std::size_t resident = fw::session_arena_bytes(SolveMode::resident, count, channels);
+  const std::size_t streaming = fw::session_arena_bytes(SolveMode::streaming, count, channels);
   const auto fits = [&](std::size_t bytes) { return bytes != 0 && bytes <= target.arena_bytes; };
   if (requested == TargetMode::resident && !fits(resident))
-    throw std::runtime_error("resident mode needs " + std::to_string(resident) + " bytes for " + std::to_string(n) +
-                             " patches; target '" + name + "' has " + std::to_string(target.arena_bytes));
+    throw CapacityError("resident mode needs " + std::to_string(resident) + " bytes for " + scene + "; target '" + name +
+                            "' has " + std::to_string(target.arena_bytes) + largest,
+                        resident, target.arena_bytes, most);
   if (requested != TargetMode::streaming && fits(resident)) return SolveMode::resident;
   if (fits(streaming)) return SolveMode::streaming;
-  throw std::runtime_error("a scene of " + std::to_string(n) + " patches and " + std::to_string(channels) + " channels needs " +
-                           std::to_string(streaming) + " bytes even streaming; target '" + name + "' has " +
-                           std::to_string(target.arena_bytes) + ": use a larger --patch-size or a bigger board");
+  throw CapacityError("a scene of " + scene + " needs " + std::to_string(streaming) + " bytes even streaming; target '" + name +
+                          "' has " + std::to_string(target.arena_bytes) + largest,
+                      streaming, target.arena_bytes, most);
 }
 
 RemoteScene::RemoteScene(TargetLink& link, const QuantisedScene& scene, TargetMode mode, ColumnEncoding encoding)

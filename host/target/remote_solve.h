@@ -6,6 +6,8 @@
 #include <chrono>
 #include <functional>
 #include <optional>
+#include <stdexcept>
+#include <string>
 #include <vector>
 
 #include "fixed/fixed_solve.h"
@@ -20,10 +22,26 @@ enum class TargetMode { automatic, resident, streaming };
 // comparisons: the target stores the same column either way).
 enum class ColumnEncoding { smallest, dense };
 
-// Resident when the matrix fits beside the patches, else streaming, else a runtime_error that
-// names the scene's and the target's sizes. A requested mode that does not fit is refused too.
-protocol::SolveMode choose_mode(const protocol::HelloReply& target, std::uint16_t patches, std::uint8_t channels,
+// A scene the target cannot hold: what it needs (0 past the 65535 patches a target addresses), the
+// target's arena, and the most patches of its channels that would fit (0: none).
+class CapacityError : public std::runtime_error {
+ public:
+  CapacityError(const std::string& what, std::size_t needed, std::uint32_t arena, std::uint16_t largest)
+      : std::runtime_error(what), needed_bytes(needed), arena_bytes(arena), largest_fit(largest) {}
+  std::size_t needed_bytes;
+  std::uint32_t arena_bytes;
+  std::uint16_t largest_fit;
+};
+
+// Resident when the matrix fits beside the patches, else streaming, else a CapacityError that
+// names the scene's and the target's sizes and the most patches that fit. A requested mode that
+// does not fit is refused too. Pure: a bake calls it with the mesh's count before the form factors.
+protocol::SolveMode choose_mode(const protocol::HelloReply& target, std::size_t patches, std::uint8_t channels,
                                 TargetMode requested);
+
+// The most patches of `channels` that an arena of `arena_bytes` holds in `requested` (automatic:
+// either mode, so streaming's); 0 when not even one does.
+std::uint16_t largest_scene(std::uint32_t arena_bytes, std::uint8_t channels, TargetMode requested);
 
 struct RemoteSolveOptions {
   double tolerance = 1e-4;

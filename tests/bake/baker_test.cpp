@@ -100,7 +100,7 @@ TEST(Bake, WritesTheTablesAndMatchesTheInProcessFirmwareBitForBit) {
   std::getline(csv, header);
   EXPECT_EQ(header,
             "id,surface,area,cx,cy,cz,nx,ny,nz,emission_r,emission_g,emission_b,reflectance_r,reflectance_g,reflectance_b,"
-            "radiosity_r,radiosity_g,radiosity_b");
+            "radiosity_r,radiosity_g,radiosity_b,surface_name");
   std::size_t rows = 0, lit_rows = 0;
   while (std::getline(csv, line)) {
     ++rows;

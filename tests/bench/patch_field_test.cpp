@@ -16,10 +16,12 @@ std::filesystem::path write_temp(const std::string& name, const std::string& tex
 
 const char* const kHeader =
     "id,surface,area,cx,cy,cz,nx,ny,nz,emission_r,emission_g,emission_b,reflectance_r,reflectance_g,reflectance_b,"
-    "radiosity_r,radiosity_g,radiosity_b\n";
+    "radiosity_r,radiosity_g,radiosity_b,surface_name\n";
 
 TEST(PatchField, ReadsSurfaceAreaCentroidAndRadiosityFromAPatchTable) {
-  const auto p = write_temp("ok.csv", std::string(kHeader) + "0,3,2.5,1,2,3,0,0,1,0,0,0,0.5,0.5,0.5,0.25,0.5,0.75\n");
+  // The name, last, may hold commas: the numbers before it are read all the same.
+  const auto p = write_temp("ok.csv",
+                            std::string(kHeader) + "0,3,2.5,1,2,3,0,0,1,0,0,0,0.5,0.5,0.5,0.25,0.5,0.75,\"wall, north\"\n");
   const PatchField f = read_patch_field(p);
   ASSERT_EQ(f.size(), 1u);
   EXPECT_EQ(f[0].surface, 3);
@@ -29,7 +31,8 @@ TEST(PatchField, ReadsSurfaceAreaCentroidAndRadiosityFromAPatchTable) {
 }
 
 TEST(PatchField, NamesTheFileAndLineOfABadRow) {
-  const auto p = write_temp("bad.csv", std::string(kHeader) + "0,3,2.5,1,2,3,0,0,1,0,0,0,0.5,0.5,0.5,0.25,0.5,0.75\n0,1,x\n");
+  const auto p = write_temp("bad.csv",
+                            std::string(kHeader) + "0,3,2.5,1,2,3,0,0,1,0,0,0,0.5,0.5,0.5,0.25,0.5,0.75,\"a\"\n0,1,x\n");
   try {
     read_patch_field(p);
     FAIL() << "expected a refusal";
