@@ -44,7 +44,7 @@ std::vector<glm::dvec3> solve_afresh(const MeshedBake& b, std::unique_ptr<Reside
   // A scene the target cannot hold is refused now, from the mesh and the handshake, not after the
   // form factors; the connection is the one the solve then uses.
   const TargetChoice target{o.target, o.emulator_args, o.count_instructions};
-  check_capacity(connect_target(resident, target, target_identity(o)).hello(), mesh, o.mode);
+  check_capacity(connect_target(resident, target, target_identity(o)).hello(), b.scene, mesh, o.mode);
   const FormFactorStageResult ff = run_form_factor_stage(mesh, b.meshed.form_factor_scene,
                                                          {.method = b.settings.form_factors,
                                                           .use_cache = o.use_cache,

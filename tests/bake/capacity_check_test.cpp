@@ -3,7 +3,6 @@
 #include "bake/capacity_check.h"
 
 #include <filesystem>
-#include <sstream>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -42,11 +41,10 @@ TEST(CapacityCheck, ABakeTooLargeForTheTargetIsRefusedBeforeTheFormFactors) {
   const LoadedScene loaded = run_load_stage(o.scene, "");
   const MeshedScene meshed = run_mesh_stage(o.scene, loaded.scene, *o.patch_size);
   const std::size_t patches = meshed.mesh.patches.size();
-  double area = 0;
-  for (const scene::Patch& p : meshed.mesh.patches) area += p.area;
   ASSERT_GT(patches, 279u);
   ASSERT_EQ(meshed.mesh.channel_count(), 3);
 
+  double suggested = 0;
   try {
     Baker().bake(o);
     FAIL() << patches << " RGB patches accepted by the 16k profile";
@@ -58,20 +56,24 @@ TEST(CapacityCheck, ABakeTooLargeForTheTargetIsRefusedBeforeTheFormFactors) {
     for (const std::string& part :
          {"a scene of " + std::to_string(patches) + " patches and 3 channels needs " + std::to_string(e.needed_bytes) +
               " bytes even streaming; target 'emulator' has 12288; the most it takes is 279 patches",
-          "use --patch-size " +
-              [&] {
-                std::ostringstream s;
-                s << patch_size_for(area, 279);
-                return s.str();
-              }() +
-              " or more",
-          "or a board with " + std::to_string(e.needed_bytes) + " bytes of arena"})
+          std::string("use --patch-size "), "or a board with " + std::to_string(e.needed_bytes) + " bytes of arena"})
       EXPECT_NE(what.find(part), std::string::npos) << "'" << part << "' not in: " << what;
+    const std::size_t at = what.find("--patch-size ");
+    ASSERT_NE(at, std::string::npos);
+    suggested = std::stod(what.substr(at + 13));
   }
   // No form factor was computed: the stage reported nothing and cached nothing; no folder was made.
   for (const std::string& stage : stages_reported) EXPECT_NE(stage, "form factors");
   EXPECT_FALSE(std::filesystem::exists(o.cache_dir) && !std::filesystem::is_empty(o.cache_dir));
   EXPECT_FALSE(std::filesystem::exists(o.out));
+
+  // The patch size it names is one the target takes: the bake at it runs to the end.
+  ASSERT_GT(suggested, *o.patch_size);
+  EXPECT_LE(run_mesh_stage(o.scene, loaded.scene, suggested).mesh.patches.size(), 279u);
+  o.patch_size = suggested;
+  o.ff_samples = 4;
+  o.progress = nullptr;
+  EXPECT_EQ(Baker().bake(o).report.target.mode, "streaming");
 }
 
 // Resident asked of a target whose arena holds the scene only streaming: refused the same way,
