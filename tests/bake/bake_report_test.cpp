@@ -21,6 +21,8 @@ const char* const kFullReport = R"({
     "culled": {"patches": 8, "area": 0.25, "reason": "see no other patch: nothing can light them and nothing sees them",
                "by_surface": [{"surface": "floor", "index": 2, "patches": 8, "area": 0.25}], "column_flux": 0.0625}
   },
+  "surfaces": [{"index": 2, "name": "floor", "material": "grey", "area": 4.5, "elements": 64, "culled": 8, "dropped": false},
+               {"index": 3, "name": "glass", "material": "clear", "area": 0.5, "elements": 0, "culled": 0, "dropped": true}],
   "quality": "normal",
   "form_factors": {
     "method": "high", "parameters": "high samples=4", "key": "0123456789abcdef", "cache": "miss", "rays": 1000, "pairs": 200,
@@ -108,6 +110,9 @@ TEST(BakeReport, AMissingKeyIsAnErrorNamingIt) {
   r = full_report();
   r.erase("display");
   EXPECT_NE(read_error(r).find("'display'"), std::string::npos) << read_error(r);
+  r = full_report();
+  r["surfaces"][0].erase("elements");
+  EXPECT_NE(read_error(r).find("'elements'"), std::string::npos) << read_error(r);
   r = full_report();
   r["display"]["camera"].erase("value");
   EXPECT_NE(read_error(r).find("'value'"), std::string::npos) << read_error(r);
