@@ -60,7 +60,7 @@ TEST(StagedDirectory, ASecondWriterRefusesNamingTheFirstAndLeavesItsStagingFolde
   const std::string expected = "another bake into " + (d / "out").string() + " is running (pid " + std::to_string(::getpid()) +
                                ", started ";
   EXPECT_EQ(refusal.substr(0, expected.size()), expected) << refusal;
-  EXPECT_NE(refusal.find("radbake_tests"), std::string::npos) << refusal;  // the first's command
+  EXPECT_NE(refusal.find("radbake_io_tests"), std::string::npos) << refusal;  // the first's command
   EXPECT_NE(refusal.find("; wait for it to end, or stop it"), std::string::npos) << refusal;
   EXPECT_TRUE(fs::is_directory(first.path()));
   fs::remove_all(d);
