@@ -20,8 +20,8 @@ namespace radbake::bake {
 void check_capacity(const protocol::HelloReply& target, const scene::Scene& scene, const scene::PatchMesh& mesh, TargetMode mode);
 
 // The patch size (scene units) at which `area` (scene units²) cuts into about `patches` square
-// patches, rounded up to 3 significant digits; 0 when `patches` is 0. A lower bound on any patch
-// size whose mesh has at most `patches`: no patch is larger than a square of the patch size.
+// patches, rounded up to 3 significant digits; 0 when `patches` is 0. Where fitting_patch_size
+// starts: a mesh whose patches are at most a square of the patch size has at least area / size².
 double patch_size_for(double area, std::size_t patches);
 
 struct FittingSize {
