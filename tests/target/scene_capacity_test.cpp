@@ -12,6 +12,7 @@ protocol::HelloReply target_of(std::uint32_t arena_bytes) {
   protocol::HelloReply hello{};
   hello.arena_bytes = arena_bytes;
   hello.max_channels = 3;
+  hello.max_payload = 4096;  // the emulator's: payload size is not what these tests are about
   return hello;
 }
 
