@@ -1,35 +1,15 @@
 #include "bake/bake_report.h"
 
-namespace radbake::bake {
+#include "bake/stage.h"
 
-bool BakeReport::reuse_solve_of(const nlohmann::json& previous) {
-  try {
-    const nlohmann::json& ff = previous.at("form_factors");
-    ff.get_to(form_factors);
-    ff.at("quantisation").get_to(quantisation);
-    ff.at("normalisation").get_to(normalisation);
-    previous.at("target").get_to(target);
-    previous.at("solve").get_to(solve);
-    previous.at("link").get_to(link);
-    scene.patches_solved = previous.at("scene").value("patches_solved", scene.patches);
-    // The same geometry, so the same surfaces: their culled counts are the reused cull's.
-    const auto last = previous.at("surfaces").get<std::vector<SurfaceReport>>();
-    if (last.size() != surfaces.size()) return false;
-    for (std::size_t i = 0; i < last.size(); ++i) surfaces[i].culled = last[i].culled;
-  } catch (const nlohmann::json::exception&) {
-    return false;
-  }
-  stages.add("form_factors", false, 0, "reused: same geometry and method as the last bake in this folder");
-  stages.add("quantise", false, 0, "reused with the solve");
-  stages.add("solve", false, 0, "reused: same materials, bits, tolerance and target as the last bake");
-  return true;
-}
+namespace radbake::bake {
 
 nlohmann::json BakeReport::to_json() const {
   nlohmann::json j{{"scene", scene},   {"surfaces", surfaces}, {"quality", quality}, {"form_factors", form_factors},
                    {"target", target}, {"solve", solve},       {"link", link},       {"display", display}};
   j["form_factors"]["quantisation"] = quantisation;
   j["form_factors"]["normalisation"] = normalisation;
+  for (const auto& [key, part] : sections.by_key) j[key] = part;
   j.update(stages.to_json());
   return j;
 }
@@ -48,6 +28,10 @@ BakeReport BakeReport::from_json(const nlohmann::json& report) {
   report.at("link").get_to(r.link);
   report.at("display").get_to(r.display);
   r.stages = StageLog::from_json(report);
+  for (const Stage& stage : registered_stages()) {
+    const std::string key(stage.section);
+    if (!key.empty() && report.contains(key)) r.sections.by_key[key] = report.at(key);
+  }
   return r;
 }
 

@@ -5,7 +5,8 @@
 //   - solve key (the geometry key, materials, bits, tolerance, shot limit, target) changed →
 //     quantise, solve and display run, the form factors come from the cache;
 //   - neither → only the display runs, from the radiosity the folder kept.
-// A new stage whose output depends on more inputs adds them to the key of the stages it feeds.
+// The solve key is the Baker's, from the solve stages' own contributions (bake/stage.h, Stage::key):
+// a new stage whose output depends on more inputs adds them there, in its own file.
 #pragma once
 
 #include <cstdint>
@@ -14,19 +15,12 @@
 
 #include "bake/bake_options.h"
 #include "bake/bake_state.h"
-#include "bake/resolved_settings.h"
-#include "scene/mesher.h"
-#include "scene/scene.h"
 
 namespace radbake::bake {
 
 // The target as the solve key sees it. A counted and an uncounted bake solve alike, but their
 // reports differ: not the same solve to reuse.
 std::string target_identity(const BakeOptions& options);
-
-// Everything the solve's numbers depend on besides the form factors.
-std::uint64_t solve_key(std::uint64_t geometry_key, const scene::Scene& scene, const scene::PatchMesh& mesh,
-                        const ResolvedSettings& settings, const BakeOptions& options);
 
 // True when the folder's last bake solved exactly this (same geometry key, patch count and solve
 // key): its radiosity and its form-factor, target, solve and link reports are reused and only the

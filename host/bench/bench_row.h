@@ -13,10 +13,13 @@ namespace radbake::bench {
 
 struct StageSeconds {
   double load = 0, mesh = 0, form_factors = 0, quantise = 0, solve = 0, display = 0;
+  // The stages before the display that have no column of their own (a stage added since the
+  // columns were chosen: host/bake/README.md); a display stage without one counts in `display`.
+  double other = 0;
   double total() const { return solution() + display; }
   // Scene to radiosity, without the lightmaps and view: what the knobs trade (the display stage's
   // cost follows the patch count only, and the double solve has none), so the front is drawn on it.
-  double solution() const { return load + mesh + form_factors + quantise + solve; }
+  double solution() const { return load + mesh + form_factors + quantise + solve + other; }
 };
 
 struct BenchRow {

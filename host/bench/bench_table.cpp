@@ -6,7 +6,8 @@
 namespace radbake::bench {
 
 const char* const kBenchCsvHeader =
-    "name,knob,value,preset,patches,load_s,mesh_s,form_factors_s,quantise_s,solve_s,display_s,total_s,solution_s,shots,stop,"
+    "name,knob,value,preset,patches,load_s,mesh_s,form_factors_s,quantise_s,solve_s,display_s,other_s,total_s,solution_s,shots,"
+    "stop,"
     "link_bytes,peak_rss_kib,rss_scope,surface_rms,surface_max,patch_rms,patch_max,view_rms,view_p99,target_instructions,"
     "target_instructions_per_shot,pareto";
 
@@ -42,7 +43,7 @@ void write_bench_csv(std::ostream& out, std::span<const BenchRow> rows) {
   for (const BenchRow& r : rows) {
     const StageSeconds& s = r.seconds;
     out << cell(r.name) << ',' << cell(r.knob) << ',' << cell(r.value) << ',' << cell(r.preset) << ',' << r.patches;
-    for (double t : {s.load, s.mesh, s.form_factors, s.quantise, s.solve, s.display, s.total(), s.solution()})
+    for (double t : {s.load, s.mesh, s.form_factors, s.quantise, s.solve, s.display, s.other, s.total(), s.solution()})
       out << ',' << general(t, 6);
     out << ',' << r.shots << ',' << cell(r.stop) << ',' << r.link_bytes << ',' << r.peak_rss_kib << ',' << cell(r.rss_scope);
     for (double e : {r.error.surface_rms, r.error.surface_max, r.error.patch_rms, r.error.patch_max}) out << ',' << general(e, 6);

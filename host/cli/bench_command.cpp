@@ -18,6 +18,7 @@
 #include "bake/bake_report.h"
 #include "bake/display_stage.h"
 #include "bake/quality.h"
+#include "bake/stage.h"
 #include "bench/bake_point.h"
 #include "bench/bench_table.h"
 #include "bench/double_solve.h"
@@ -50,6 +51,13 @@ long own_peak_rss_kib() {
   return usage.ru_maxrss;
 }
 
+// A stage the log names that is not registered (a report of another radbake) counts before the display.
+bake::Phase phase_of(const std::string& name) {
+  for (const bake::Stage& stage : bake::registered_stages())
+    if (stage.name == name) return stage.phase;
+  return bake::Phase::solve;
+}
+
 bench::StageSeconds stage_seconds(const bake::StageLog& stages) {
   bench::StageSeconds s;
   for (const bake::StageEntry& stage : stages.entries) {
@@ -61,6 +69,8 @@ bench::StageSeconds stage_seconds(const bake::StageLog& stages) {
     else if (name == "quantise") s.quantise = t;
     else if (name == "solve") s.solve = t;
     else if (name == "display") s.display = t;
+    else if (phase_of(name) == bake::Phase::display) s.display += t;
+    else s.other += t;
   }
   return s;
 }

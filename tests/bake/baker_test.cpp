@@ -73,7 +73,8 @@ TEST(Bake, WritesTheTablesAndMatchesTheInProcessFirmwareBitForBit) {
   const auto dir = fresh_temp_dir();
   const BakeOptions o = small_bake(dir / "out", dir / "cache");
   const BakeResult r = Baker().bake(o);
-  EXPECT_EQ(r.report.stages.ran(), (std::vector<std::string>{"load", "mesh", "form_factors", "quantise", "solve", "display"}));
+  EXPECT_EQ(r.report.stages.ran(),
+            (std::vector<std::string>{"load", "mesh", "capacity", "form_factors", "quantise", "solve", "display"}));
 
   // The same inputs solved by the firmware core in this process: the emulator runs the same code.
   const scene::LoadResult loaded = scene::load_scene(o.scene);
@@ -127,7 +128,7 @@ TEST(Bake, AViewChangeRunsOnlyTheDisplay) {
   o.camera = "278,273,-800,278,273,0,0,1,0,39";
   const BakeResult r = Baker().bake(o);
   EXPECT_EQ(r.report.stages.ran(), (std::vector<std::string>{"load", "mesh", "display"}));
-  EXPECT_EQ(r.report.stages.reused(), (std::vector<std::string>{"form_factors", "quantise", "solve"}));
+  EXPECT_EQ(r.report.stages.reused(), (std::vector<std::string>{"capacity", "form_factors", "quantise", "solve"}));
   EXPECT_EQ(radiosity_of(o.out), first);
   EXPECT_EQ(r.report.solve.shots, solved.report.solve.shots);  // carried over from the bake that solved
   EXPECT_EQ(r.report.to_json()["solve"], solved.report.to_json()["solve"]);
@@ -143,7 +144,7 @@ TEST(Bake, AnEarlierReportWithoutASolveSectionSolvesAgain) {
   state["report"].erase("link");
   scene::testing::write_file(o.out / ".radbake", "state.json", state.dump());
   const BakeResult again = Baker().bake(o);
-  EXPECT_EQ(again.report.stages.ran(), (std::vector<std::string>{"load", "mesh", "quantise", "solve", "display"}));
+  EXPECT_EQ(again.report.stages.ran(), (std::vector<std::string>{"load", "mesh", "capacity", "quantise", "solve", "display"}));
   EXPECT_EQ(again.report.form_factors.cache, CacheOutcome::hit);
   EXPECT_EQ(again.report.solve.shots, first.report.solve.shots);
 }
@@ -156,7 +157,7 @@ TEST(Bake, AMaterialChangeSolvesAgainWithTheCachedFormFactors) {
   const double red_before = total_red(o.out);
   cornell_with_red(dir / "scene", "0.2 0.065 0.05");
   const BakeResult second = Baker().bake(o);
-  EXPECT_EQ(second.report.stages.ran(), (std::vector<std::string>{"load", "mesh", "quantise", "solve", "display"}));
+  EXPECT_EQ(second.report.stages.ran(), (std::vector<std::string>{"load", "mesh", "capacity", "quantise", "solve", "display"}));
   EXPECT_EQ(second.report.form_factors.cache, CacheOutcome::hit);
   EXPECT_EQ(second.report.form_factors.key, first.report.form_factors.key);
   EXPECT_LT(total_red(o.out), red_before);  // a darker red wall reflects less red
@@ -168,7 +169,8 @@ TEST(Bake, AGeometryChangeRunsEverything) {
   Baker().bake(o);
   o.patch_size = 180;
   const BakeResult r = Baker().bake(o);
-  EXPECT_EQ(r.report.stages.ran(), (std::vector<std::string>{"load", "mesh", "form_factors", "quantise", "solve", "display"}));
+  EXPECT_EQ(r.report.stages.ran(),
+            (std::vector<std::string>{"load", "mesh", "capacity", "form_factors", "quantise", "solve", "display"}));
   EXPECT_EQ(r.report.form_factors.cache, CacheOutcome::miss);
 }
 

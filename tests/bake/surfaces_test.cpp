@@ -137,7 +137,7 @@ TEST(BakeSurfaces, ObjObjectsAndGroupsAreNamedInThePatchTableAndTheReport) {
   // Baked again unchanged, the solve is reused and with it the cull's counts.
   Baker().bake(o);
   const nlohmann::json again = read_json(o.out / "report.json");
-  EXPECT_EQ(again.at("stages_reused"), nlohmann::json::array({"form_factors", "quantise", "solve"}));
+  EXPECT_EQ(again.at("stages_reused"), nlohmann::json::array({"capacity", "form_factors", "quantise", "solve"}));
   EXPECT_EQ(again.at("surfaces"), surfaces);
 }
 

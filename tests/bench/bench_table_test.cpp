@@ -22,7 +22,7 @@ std::vector<BenchRow> two_rows() {
   a.name = a.value = a.preset = "normal";
   a.knob = "preset";
   a.patches = 153;
-  a.seconds = {0.01, 0.02, 1.5, 0.03, 0.25, 0.19};
+  a.seconds = {0.01, 0.02, 1.5, 0.03, 0.25, 0.19, 0.07};  // other: a stage without a column, counted in solution_s
   a.shots = 900;
   a.stop = "converged";
   a.link_bytes = 123456;
@@ -47,7 +47,8 @@ TEST(BenchCsv, HasTheHeaderAndOneRowOfEqualWidthPerPoint) {
   ASSERT_EQ(lines.size(), 3u);
   EXPECT_EQ(lines[0], kBenchCsvHeader);
   EXPECT_EQ(lines[1],
-            "normal,preset,normal,normal,153,0.01,0.02,1.5,0.03,0.25,0.19,2,1.81,900,converged,123456,2048,point,0.01,0.02,0.03,"
+            "normal,preset,normal,normal,153,0.01,0.02,1.5,0.03,0.25,0.19,0.07,2.07,1.88,900,converged,123456,2048,point,0.01,0."
+            "02,0.03,"
             "0.5,0.04,0.2,123456789,1234.5,1");
   // A point without a view or instruction counts leaves those cells empty, not zero.
   EXPECT_NE(lines[2].find(",0,0,0,0,,,,,0"), std::string::npos) << lines[2];
@@ -65,7 +66,7 @@ TEST(BenchMarkdown, IsATableWithAHeaderASeparatorAndARowPerPoint) {
     EXPECT_EQ(bars(lines[static_cast<std::size_t>(k)]), bars(lines[0])) << lines[static_cast<std::size_t>(k)];
   EXPECT_EQ(lines[1].rfind("| --- |", 0), 0u);
   EXPECT_NE(lines[2].find("| **normal** | preset |"), std::string::npos) << lines[2];     // presets in bold
-  EXPECT_NE(lines[2].find("| 1.810 | 2.000 |"), std::string::npos) << lines[2];           // solution and total seconds
+  EXPECT_NE(lines[2].find("| 1.880 | 2.070 |"), std::string::npos) << lines[2];           // solution and total seconds
   EXPECT_NE(lines[2].find("●"), std::string::npos);                                       // on the front
   EXPECT_NE(lines[2].find("| 0.04 | 0.2 | 123456789 |"), std::string::npos) << lines[2];  // view and instructions
   EXPECT_NE(lines[3].find("| 0 | 0 |  |  |  |"), std::string::npos) << lines[3];          // none: empty cells
