@@ -9,7 +9,9 @@ ENTRY(radbake_reset)
 
 SECTIONS
 {
-  .vectors : { KEEP(*(.vectors)) } > FLASH
+  /* The core's 16 entries (startup.cpp), then a board's interrupt slots if it has them (the Pico's
+     irq_vectors.cpp). */
+  .vectors : { KEEP(*(.vectors)) KEEP(*(.vectors.irq)) } > FLASH
   .text : {
     *(.text .text.*)
     *(.rodata .rodata.*)

@@ -1,6 +1,7 @@
 // Reset and the vector table of every Cortex-M image: copy .data from flash, zero .bss, run the
 // static constructors, then the board's main loop. No interrupt is enabled (the link is polled), so the table
-// holds the core's exceptions only; a fault stops in a loop a debugger can find.
+// holds the core's exceptions (a board whose chip has an interrupt controller adds its slots behind
+// them: section .vectors.irq); a fault stops in a loop a debugger can find.
 #include <stdint.h>
 
 #include "boot_parameters.h"

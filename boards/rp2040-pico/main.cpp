@@ -4,9 +4,10 @@
 // HID interface; with nothing to do the core sleeps until the controller raises an event.
 //
 // A host talks over one interface at a time (`--target usb` or `--target hid`), and the session
-// answers on the one it last heard from. HELLO names the link, so when the host moves to the
-// other interface the session starts over, under a new session id: state built over one
-// interface is not silently carried to the other.
+// answers on the one it last heard from. One session serves both, as on the emulator's USB board
+// (boards/emulator/usb_link.h): when the host moves to the other interface, HELLO names the new
+// link from then on and the session forgets its cached answer and any partial frame
+// (session_switch_link), but keeps its id and what it holds.
 #include <stddef.h>
 #include <stdint.h>
 
@@ -28,7 +29,6 @@ fw::SessionStorage<board::kArenaBytes, board::kMaxPayload> g_memory;
 fw::Session g_session;
 uint8_t g_unique_id[board::kUniqueIdBytes];
 protocol::LinkKind g_link = protocol::LinkKind::usb_bulk;
-uint32_t g_session_id;
 
 constexpr fw::usb::UsbIdentity kUsbIdentity{board::kUsbProduct,
                                             fw::usb::bcd_release(fw::kFirmwareMajor, fw::kFirmwareMinor, fw::kFirmwarePatch),
@@ -39,29 +39,27 @@ extern "C" void radbake_board_link_write(void*, const uint8_t* bytes, size_t len
   else fw::usb::vendor_write(bytes, length);
 }
 
-// Each session (the first, and one for every change of interface) takes the next id.
-void start_session(protocol::LinkKind link) {
+// The session answers on `link` from now on.
+void switch_link(protocol::LinkKind link) {
   g_link = link;
-  g_session_id = fw::session_id_from(g_session_id + 1);
-  fw::session_init(g_session, fw::board_session_identity(board::kTargetName, RADBAKE_BUILD_ID, link, g_session_id),
-                   g_memory.memory(), fw::LinkWriter{nullptr, radbake_board_link_write});
+  fw::session_switch_link(g_session, link);
 }
 
 // The two interfaces as the loop's port.
 struct UsbPort {
   static constexpr size_t kReadBytes = 64;
 
-  // Bytes that arrived on the vendor interface, else on the HID interface; the session restarts
-  // first if the host changed interface.
+  // Bytes that arrived on the vendor interface, else on the HID interface; the session moves to
+  // the interface they came on first.
   size_t read(fw::Session&, uint8_t* bytes, size_t capacity) {
     fw::usb::rp2040::dcd_poll();
     size_t n = fw::usb::vendor_read(bytes, capacity);
     if (n > 0) {
-      if (g_link != protocol::LinkKind::usb_bulk) start_session(protocol::LinkKind::usb_bulk);
+      if (g_link != protocol::LinkKind::usb_bulk) switch_link(protocol::LinkKind::usb_bulk);
       return n;
     }
     n = fw::usb::hid_read(bytes, capacity);
-    if (n > 0 && g_link != protocol::LinkKind::usb_hid) start_session(protocol::LinkKind::usb_hid);
+    if (n > 0 && g_link != protocol::LinkKind::usb_hid) switch_link(protocol::LinkKind::usb_hid);
     return n;
   }
   void wait(fw::Session&) { fw::usb::rp2040::dcd_wait(); }
@@ -73,8 +71,11 @@ extern "C" [[noreturn]] void radbake_board_main() {
   asm volatile("cpsid i" ::: "memory");  // polled: interrupts only wake the core (dcd_wait)
   board::clocks_init();
   board::read_flash_unique_id(g_unique_id);
-  g_session_id = board::random_word();
-  start_session(protocol::LinkKind::usb_bulk);
+  // One session from boot on, under an id that differs on every boot; bulk until the host speaks HID.
+  fw::session_init(
+      g_session,
+      fw::board_session_identity(board::kTargetName, RADBAKE_BUILD_ID, g_link, fw::session_id_from(board::random_word())),
+      g_memory.memory(), fw::LinkWriter{nullptr, radbake_board_link_write});
 
   fw::usb::usbd_init(kUsbIdentity);
 

@@ -18,6 +18,7 @@ SECTIONS
 }
 ASSERT(SIZEOF(.boot2) == 256, "boot2 must be exactly 256 bytes: 252 of code and its CRC-32")
 INCLUDE sections.ld
+ASSERT(SIZEOF(.vectors) == (16 + 32) * 4, "the vector table needs the 16 system entries and all 32 IRQ slots (irq_vectors.cpp)")
 
 /* Code that must not run from flash (flash_unique_id.cpp): linked in RAM after .bss, its bytes
    kept in flash after .data's and copied by the code that calls it. */
