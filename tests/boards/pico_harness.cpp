@@ -57,8 +57,8 @@ std::string pico_harness_missing() {
   return "";
 }
 
-HarnessRun run_pico_harness(const std::vector<std::string>& args) {
-  std::string command = quoted(RADBAKE_NODE) + " " + quoted(kScript) + " " + quoted(pico_image_path());
+HarnessRun run_pico_harness(const std::vector<std::string>& args, const std::string& image) {
+  std::string command = quoted(RADBAKE_NODE) + " " + quoted(kScript) + " " + quoted(image);
   for (const std::string& a : args) command.append(" ").append(quoted(a));
   command.append(" 2>&1");
   HarnessRun run;

@@ -26,7 +26,7 @@ struct HarnessRun {
   int status = -1;
   std::string output;
 };
-HarnessRun run_pico_harness(const std::vector<std::string>& args);
+HarnessRun run_pico_harness(const std::vector<std::string>& args, const std::string& image = pico_image_path());
 
 class PicoHarness {
  public:

@@ -120,6 +120,26 @@ TEST(Rp2040js, WithoutTheWfiPatchRp2040jsTakesTheMaskedUsbInterrupt) {
   EXPECT_NE(run.output.find("the core took IRQ 5 at pc"), std::string::npos) << run.output;
 }
 
+// The harness stands in for the boot ROM, so it refuses what the ROM would not boot: a boot2 whose
+// CRC-32 is wrong (one bit of its code flipped), and a file that is not UF2, each named.
+TEST(Rp2040js, TheHarnessRefusesABoot2WithABadCrcAndAFileThatIsNotUf2) {
+  SKIP_WITHOUT_HARNESS();
+  std::ifstream in(testing::pico_image_path(), std::ios::binary);
+  std::vector<char> uf2((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  ASSERT_GT(uf2.size(), 512u);
+  const auto dir = fresh_dir("refuses");
+  uf2[32 + 10] ^= 0x04;  // the first block's payload is boot2
+  std::ofstream(dir / "bad-crc.uf2", std::ios::binary).write(uf2.data(), static_cast<std::streamsize>(uf2.size()));
+  const testing::HarnessRun bad_crc = testing::run_pico_harness({}, (dir / "bad-crc.uf2").string());
+  EXPECT_EQ(bad_crc.status, 1) << bad_crc.output;
+  EXPECT_NE(bad_crc.output.find("boot stage 2's CRC-32 is 0x"), std::string::npos) << bad_crc.output;
+  std::ofstream(dir / "short.uf2", std::ios::binary).write(uf2.data(), 700);
+  const testing::HarnessRun short_file = testing::run_pico_harness({}, (dir / "short.uf2").string());
+  EXPECT_EQ(short_file.status, 1) << short_file.output;
+  EXPECT_NE(short_file.output.find("short.uf2: 700 bytes is not a whole number of 512-byte UF2 blocks"), std::string::npos)
+      << short_file.output;
+}
+
 // The bake: `radbake bake scenes/cornell-box.obj --quality draft --target tcp:...` on the
 // real image, over its vendor interface: 531 patches, streamed (they do not fit the Pico's arena).
 TEST(Rp2040js, BakesTheCornellBoxAtDraftOverBulkBitIdenticallyToTheEmulator) {
