@@ -6,11 +6,13 @@
 //   node tools/rp2040js/pico.mjs IMAGE.uf2 [--bulk-port N] [--hid-port N] [--unique-id HEX16]
 //                                          [--no-wfi-patch]
 //
-// The UF2 is programmed into flash, boot stage 2 is run as the boot ROM runs it (boot.mjs: the
-// package has no ROM), and the image brings up its clocks and USB by itself. Once it has been
-// enumerated (usb-host.mjs) the harness says on stderr what it found and where it listens:
+// --unique-id is the flash chip's 64-bit id, which the image reads and makes its USB serial
+// number (default E6614103E7452D2F). The UF2 is programmed into flash, boot stage 2 is run as the
+// boot ROM runs it (boot.mjs: the package has no ROM), and the image brings up its clocks and USB
+// by itself. Once it has been enumerated (usb-host.mjs) the harness says on stderr what it found
+// and where it listens:
 //
-//   usb: 1209:0002 release 0x0100 'radbake' 'radbake rp2040-pico' serial 0123456789ABCDEF, configuration 1 of 64 bytes, hid report descriptor 34 bytes
+//   usb: 1209:0002 release 0x0010 'radbake' 'radbake rp2040-pico' serial E6614103E7452D2F, configuration 1 of 64 bytes, hid report descriptor 25 bytes
 //   bulk: PORT        (the vendor interface's bulk endpoints)
 //   hid: PORT         (the HID interface's reports, unframed)
 //

@@ -156,7 +156,7 @@ export class UsbHost {
     this.armedEarly = new Map();
     this.attached = false;
     this.resetSeen = null;
-    usb.onUSBEnabled = () => {}; // the controller on is not yet a device on the bus: D+ pulled up is
+    usb.onUSBEnabled = () => {}; // a controller switched on is not yet on the bus: poll() waits for D+'s pull-up
     usb.onResetReceived = () => this.resetSeen?.();
     usb.onEndpointWrite = (endpoint, bytes) => {
       if (endpoint === 0) this.control.onWrite(bytes);
