@@ -18,6 +18,11 @@ std::string request_key(protocol::MessageType t) {
 
 }  // namespace
 
+LinkProjection project_link(std::uint64_t bytes, std::uint64_t round_trips) {
+  const double b = static_cast<double>(bytes), r = static_cast<double>(round_trips);
+  return {b / kUsbBulkBytesPerSecond + r * kUsbFrameSeconds, b / kHidBytesPerSecond + r * 2 * kUsbFrameSeconds};
+}
+
 LinkReport link_report(const LinkStats& before, const LinkStats& after) {
   LinkReport r;
   for (const auto& [type, bytes] : after.bytes_by_request) {
@@ -31,6 +36,9 @@ LinkReport link_report(const LinkStats& before, const LinkStats& after) {
   r.frames_received = after.frames_received - before.frames_received;
   r.retransmits = after.retransmits - before.retransmits;
   r.timeouts = after.timeouts - before.timeouts;
+  r.requests = after.requests - before.requests;
+  r.seconds = after.seconds - before.seconds;
+  r.projected = project_link(r.bytes_sent + r.bytes_received, r.requests);
   return r;
 }
 

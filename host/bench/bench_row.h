@@ -5,6 +5,7 @@
 #include <optional>
 #include <string>
 
+#include "bake/link_report.h"
 #include "bake/solve_stage.h"
 #include "bench/field_error.h"
 #include "bench/view_difference.h"
@@ -26,11 +27,13 @@ struct BenchRow {
   std::string name, knob, value, preset;
   int patches = 0;
   StageSeconds seconds;
-  std::uint64_t shots = 0;       // shots of the target's solve; for the double solve, its row operations
-  std::string stop;              // why the solve stopped
-  std::uint64_t link_bytes = 0;  // sent to the target; 0 for the double solve
-  long peak_rss_kib = 0;         // peak resident memory of the process that did the point
-  std::string rss_scope;         // "point": a child process of its own; "bench": the bench process so far
+  std::uint64_t shots = 0;         // shots of the target's solve; for the double solve, its row operations
+  std::string stop;                // why the solve stopped
+  std::uint64_t link_bytes = 0;    // sent to the target; 0 for the double solve
+  double link_seconds = 0;         // measured in the link's requests (report.json's link.seconds)
+  bake::LinkProjection projected;  // both ways' bytes and the round trips over a board's USB
+  long peak_rss_kib = 0;           // peak resident memory of the process that did the point
+  std::string rss_scope;           // "point": a child process of its own; "bench": the bench process so far
   FieldError error;
   std::optional<ViewDifference> view;                    // against the reference's view; absent when the point has none
   std::optional<bake::InstructionsReport> instructions;  // when the target counted them (report.json's solve.instructions)

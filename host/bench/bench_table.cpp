@@ -8,7 +8,8 @@ namespace radbake::bench {
 const char* const kBenchCsvHeader =
     "name,knob,value,preset,patches,load_s,mesh_s,form_factors_s,quantise_s,solve_s,display_s,other_s,total_s,solution_s,shots,"
     "stop,"
-    "link_bytes,peak_rss_kib,rss_scope,surface_rms,surface_max,patch_rms,patch_max,view_rms,view_p99,target_instructions,"
+    "link_bytes,link_s,usb_bulk_s,hid_s,peak_rss_kib,rss_scope,surface_rms,surface_max,patch_rms,patch_max,view_rms,view_p99,"
+    "target_instructions,"
     "target_instructions_per_shot,pareto";
 
 namespace {
@@ -45,7 +46,9 @@ void write_bench_csv(std::ostream& out, std::span<const BenchRow> rows) {
     out << cell(r.name) << ',' << cell(r.knob) << ',' << cell(r.value) << ',' << cell(r.preset) << ',' << r.patches;
     for (double t : {s.load, s.mesh, s.form_factors, s.quantise, s.solve, s.display, s.other, s.total(), s.solution()})
       out << ',' << general(t, 6);
-    out << ',' << r.shots << ',' << cell(r.stop) << ',' << r.link_bytes << ',' << r.peak_rss_kib << ',' << cell(r.rss_scope);
+    out << ',' << r.shots << ',' << cell(r.stop) << ',' << r.link_bytes;
+    for (double t : {r.link_seconds, r.projected.usb_bulk_seconds, r.projected.hid_seconds}) out << ',' << general(t, 6);
+    out << ',' << r.peak_rss_kib << ',' << cell(r.rss_scope);
     for (double e : {r.error.surface_rms, r.error.surface_max, r.error.patch_rms, r.error.patch_max}) out << ',' << general(e, 6);
     out << ',' << optional_general(r.view.has_value(), r.view ? r.view->rms : 0, 6) << ','
         << optional_general(r.view.has_value(), r.view ? r.view->p99 : 0, 6) << ','
@@ -56,15 +59,18 @@ void write_bench_csv(std::ostream& out, std::span<const BenchRow> rows) {
 }
 
 void write_bench_markdown(std::ostream& out, std::span<const BenchRow> rows) {
-  out << "| point | knob | value | patches | form factors s | solve s | solution s | total s | shots | link bytes | peak MiB "
+  out << "| point | knob | value | patches | form factors s | solve s | solution s | total s | shots | link bytes | USB bulk s | "
+         "HID s | peak MiB "
          "| surface RMS | surface max | patch RMS | patch max | view RMS | view p99 | target instructions | front |\n"
          "| --- | --- | --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | "
+         "---: | ---: | "
          "---: | :---: |\n";
   for (const BenchRow& r : rows) {
     out << "| " << (r.preset.empty() ? r.name : "**" + r.name + "**") << " | " << r.knob << " | " << r.value << " | " << r.patches
         << " | " << fixed(r.seconds.form_factors, 3) << " | " << fixed(r.seconds.solve, 3) << " | "
         << fixed(r.seconds.solution(), 3) << " | " << fixed(r.seconds.total(), 3) << " | " << r.shots << " | " << r.link_bytes
-        << " | " << fixed(static_cast<double>(r.peak_rss_kib) / 1024.0, 1) << (r.rss_scope == "point" ? "" : "†") << " | "
+        << " | " << fixed(r.projected.usb_bulk_seconds, 1) << " | " << fixed(r.projected.hid_seconds, 1) << " | "
+        << fixed(static_cast<double>(r.peak_rss_kib) / 1024.0, 1) << (r.rss_scope == "point" ? "" : "†") << " | "
         << general(r.error.surface_rms, 3) << " | " << general(r.error.surface_max, 3) << " | " << general(r.error.patch_rms, 3)
         << " | " << general(r.error.patch_max, 3) << " | " << optional_general(r.view.has_value(), r.view ? r.view->rms : 0, 3)
         << " | " << optional_general(r.view.has_value(), r.view ? r.view->p99 : 0, 3) << " | "

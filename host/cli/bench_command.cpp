@@ -133,6 +133,8 @@ MeasuredPoint baked_point(const bench::SweepPoint& p, const fs::path& scene, dou
   m.row.shots = r.solve.shots;
   m.row.stop = r.solve.stop;
   m.row.link_bytes = r.link.bytes_sent;
+  m.row.link_seconds = r.link.seconds;
+  m.row.projected = r.link.projected;
   m.row.peak_rss_kib = baked.peak_rss_kib;
   m.row.rss_scope = "point";
   m.row.instructions = r.solve.instructions;

@@ -68,6 +68,19 @@ struct TargetLink::Tally {
 };
 
 Answer TargetLink::request(MessageType type, const std::vector<std::uint8_t>& payload, std::size_t built_for) {
+  // Counted on every way out, a failure's too: the time a bake spent on the link is all of it.
+  struct Timed {
+    LinkStats& stats;
+    std::chrono::steady_clock::time_point start = std::chrono::steady_clock::now();
+    ~Timed() {
+      ++stats.requests;
+      stats.seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    }
+  } timed{stats_};
+  return exchange(type, payload, built_for);
+}
+
+Answer TargetLink::exchange(MessageType type, const std::vector<std::uint8_t>& payload, std::size_t built_for) {
   const std::uint16_t sequence = ++sequence_;
   const protocol::FrameHeader header{static_cast<std::uint8_t>(type), 0, sequence, session_,
                                      static_cast<std::uint16_t>(payload.size())};

@@ -71,6 +71,10 @@ struct LinkStats {
   std::uint64_t payload_shrinks = 0;                                // times the payload budget went down
   std::uint16_t smallest_payload = 0;                               // the smallest budget used since the handshake
   std::map<protocol::MessageType, std::uint64_t> bytes_by_request;  // wire bytes sent, per request type
+  // Requests made (each one round trip when nothing is lost: the link is stop-and-wait) and the
+  // wall time spent in them, from the first send to the answer or the failure.
+  std::uint64_t requests = 0;
+  double seconds = 0;
 };
 
 struct Answer {
@@ -112,6 +116,7 @@ class TargetLink {
   struct Tally;  // one request's attempts, for its diagnosis
   // Throws TransportError from the transport, unwrapped: request() says which request it was.
   Outcome await(std::uint16_t sequence, Answer& answer, std::chrono::steady_clock::time_point deadline);
+  Answer exchange(protocol::MessageType type, const std::vector<std::uint8_t>& payload, std::size_t built_for);
   std::string failure(const TransportError& e) const;
   std::string silence(protocol::MessageType type, const Tally& tally) const;
   std::string damage(protocol::MessageType type, const Tally& tally, std::size_t wire_bytes) const;

@@ -40,7 +40,8 @@ const char* const kFullReport = R"({
             "instructions": {"total": 98765432, "per_shot_median": 2345.5, "shots_counted": 412, "ticks_per_instruction": 12.8,
                              "method": "QEMU -icount shift=8, SysTick"}},
   "link": {"bytes_sent": 5000, "bytes_sent_by_request": {"column": 4000, "hello": 16}, "bytes_received": 900,
-           "frames_sent": 40, "frames_received": 41, "retransmits": 1, "timeouts": 1},
+           "frames_sent": 40, "frames_received": 41, "retransmits": 1, "timeouts": 1, "requests": 39,
+           "seconds": 0.25, "projected": {"usb_bulk_seconds": 0.043, "hid_seconds": 0.17}},
   "display": {
     "files": ["lightmap.png", "view.png"],
     "tone_map": {"exposure": 1.5, "curve": "clamp", "text": "exposure 1.5, clamp"},

@@ -26,6 +26,8 @@ std::vector<BenchRow> two_rows() {
   a.shots = 900;
   a.stop = "converged";
   a.link_bytes = 123456;
+  a.link_seconds = 4.5;
+  a.projected = {0.2, 3.1};
   a.peak_rss_kib = 2048;
   a.rss_scope = "point";
   a.error = {0.01, 0.02, 0.03, 0.5};
@@ -47,7 +49,8 @@ TEST(BenchCsv, HasTheHeaderAndOneRowOfEqualWidthPerPoint) {
   ASSERT_EQ(lines.size(), 3u);
   EXPECT_EQ(lines[0], kBenchCsvHeader);
   EXPECT_EQ(lines[1],
-            "normal,preset,normal,normal,153,0.01,0.02,1.5,0.03,0.25,0.19,0.07,2.07,1.88,900,converged,123456,2048,point,0.01,0."
+            "normal,preset,normal,normal,153,0.01,0.02,1.5,0.03,0.25,0.19,0.07,2.07,1.88,900,converged,123456,4.5,0.2,3.1,2048,"
+            "point,0.01,0."
             "02,0.03,"
             "0.5,0.04,0.2,123456789,1234.5,1");
   // A point without a view or instruction counts leaves those cells empty, not zero.
@@ -67,6 +70,7 @@ TEST(BenchMarkdown, IsATableWithAHeaderASeparatorAndARowPerPoint) {
   EXPECT_EQ(lines[1].rfind("| --- |", 0), 0u);
   EXPECT_NE(lines[2].find("| **normal** | preset |"), std::string::npos) << lines[2];     // presets in bold
   EXPECT_NE(lines[2].find("| 1.880 | 2.070 |"), std::string::npos) << lines[2];           // solution and total seconds
+  EXPECT_NE(lines[2].find("| 123456 | 0.2 | 3.1 |"), std::string::npos) << lines[2];      // link bytes, USB bulk and HID s
   EXPECT_NE(lines[2].find("●"), std::string::npos);                                       // on the front
   EXPECT_NE(lines[2].find("| 0.04 | 0.2 | 123456789 |"), std::string::npos) << lines[2];  // view and instructions
   EXPECT_NE(lines[3].find("| 0 | 0 |  |  |  |"), std::string::npos) << lines[3];          // none: empty cells
