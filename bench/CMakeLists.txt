@@ -20,3 +20,10 @@ target_compile_definitions(radbake_bench PRIVATE RADBAKE_PROJECT_SCENES="${PROJE
 add_executable(radbake_count_updates count_updates.cpp)
 target_link_libraries(radbake_count_updates PRIVATE radbake_fixed radbake_analytic)
 radbake_warnings(radbake_count_updates)
+
+# The furnished rooms' references (scripts/room-reference writes scenes/*.reference.json with it):
+# minutes of form factors, so a tool and not a test.
+find_package(CLI11 REQUIRED)
+add_executable(radbake_room_reference room_reference.cpp)
+target_link_libraries(radbake_room_reference PRIVATE radbake_benchsweep CLI11::CLI11)
+radbake_warnings(radbake_room_reference)

@@ -31,6 +31,7 @@ add_subdirectory(bench)
 add_subdirectory(stability)
 add_subdirectory(qemu)
 add_subdirectory(cli)
+add_subdirectory(accuracy)
 
 # The tree keeps its format: scripts/format --check lists any source .clang-format would change.
 find_program(RADBAKE_CLANG_FORMAT clang-format)

@@ -14,6 +14,7 @@ add_library(radbake_benchsweep STATIC
   view_difference.cpp
   reference_view.cpp
   view_comparison.cpp
+  surface_means.cpp
 )
 radbake_host_include_root(radbake_benchsweep bench)
 target_link_libraries(radbake_benchsweep PUBLIC radbake_bake radbake_reference radbake_formfactor radbake_scene nlohmann_json::nlohmann_json

@@ -1,0 +1,12 @@
+# Writes the rooms with scenes/make_rooms.py into OUT and fails unless each file equals SCENES' copy.
+file(REMOVE_RECURSE ${OUT})
+execute_process(COMMAND ${PYTHON} ${SCENES}/make_rooms.py --out ${OUT} RESULT_VARIABLE rc OUTPUT_QUIET)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "make_rooms.py failed (${rc})")
+endif()
+foreach(f long-room.obj long-room.mtl dining-room.obj dining-room.mtl)
+  execute_process(COMMAND ${CMAKE_COMMAND} -E compare_files ${OUT}/${f} ${SCENES}/${f} RESULT_VARIABLE differ)
+  if(NOT differ EQUAL 0)
+    message(FATAL_ERROR "scenes/${f} is not what scenes/make_rooms.py writes: run python3 scenes/make_rooms.py")
+  endif()
+endforeach()
