@@ -1,6 +1,7 @@
 #include "bench/surface_means.h"
 
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <limits>
 #include <stdexcept>
@@ -104,6 +105,34 @@ RoomReference read_room_reference(const std::filesystem::path& file) {
   } catch (const std::exception& e) {
     throw std::runtime_error(file.string() + ": not a room reference: " + e.what());
   }
+}
+
+namespace {
+const SurfaceMean& point_surface(const SurfaceMeans& means, const std::string& name) {
+  const auto it = means.find(name);
+  if (it == means.end()) throw std::invalid_argument("surface '" + name + "' of the reference has no patch in the point");
+  return it->second;
+}
+}  // namespace
+
+void write_reference_surfaces_csv(std::ostream& out, const std::string& point, const SurfaceMeans& means,
+                                  const RoomReference& reference, bool header) {
+  if (header) out << "point,surface,area,elements,error\n";
+  for (const auto& [name, ref] : reference.finest()) {
+    const SurfaceMean& m = point_surface(means, name);
+    char figures[96];
+    std::snprintf(figures, sizeof figures, "%.6g,%d,%.6g", ref.area, m.elements, relative_error(m.radiosity, ref.radiosity));
+    out << point << ',' << name << ',' << figures << '\n';
+  }
+}
+
+std::pair<std::string, double> worst_surface(const SurfaceMeans& means, const RoomReference& reference) {
+  std::pair<std::string, double> worst{"", -1.0};
+  for (const auto& [name, ref] : reference.finest()) {
+    const double e = relative_error(point_surface(means, name).radiosity, ref.radiosity);
+    if (e > worst.second) worst = {name, e};
+  }
+  return worst;
 }
 
 }  // namespace radbake::bench

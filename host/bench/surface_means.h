@@ -7,7 +7,9 @@
 
 #include <filesystem>
 #include <map>
+#include <ostream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <glm/vec3.hpp>
@@ -51,5 +53,14 @@ struct RoomReference {
 void write_room_reference(const std::filesystem::path& file, const RoomReference& reference);
 // Throws std::runtime_error naming the file for a missing file or a wrong shape.
 RoomReference read_room_reference(const std::filesystem::path& file);
+
+// One sweep point's surfaces against a room reference, as `radbake bench` writes them
+// (reference-surfaces.csv): point,surface,area,elements,error, error as relative_error gives it.
+// Throws std::invalid_argument when the point lacks a surface the reference has.
+void write_reference_surfaces_csv(std::ostream& out, const std::string& point, const SurfaceMeans& means,
+                                  const RoomReference& reference, bool header);
+
+// The surface where the point is farthest from the reference, and that error.
+std::pair<std::string, double> worst_surface(const SurfaceMeans& means, const RoomReference& reference);
 
 }  // namespace radbake::bench

@@ -25,10 +25,12 @@
 #include "bench/pareto.h"
 #include "bench/pareto_plot.h"
 #include "bench/reference_view.h"
+#include "bench/surface_means.h"
 #include "bench/sweep.h"
 #include "bench/view_comparison.h"
 #include "commands.h"
 #include "io/atomic_file.h"
+#include "scene/load_scene.h"
 #include "target/qemu_target.h"
 
 namespace radbake::cli {
@@ -215,6 +217,26 @@ int run_bench(const BenchCommandOptions& o) {
     const BenchRow& r = rows.back();
     std::fprintf(stderr, "%-24s patch RMS %.3g  surface RMS %.3g  view RMS %.3g  view p99 %.3g\n", r.name.c_str(),
                  r.error.patch_rms, r.error.surface_rms, r.view->rms, r.view->p99);
+  }
+
+  // A furnished room (scenes/make_rooms.py) has a reference on a contact-aligned mesh beside it
+  // (<scene>.reference.json): each point's surfaces against it too, since the uniform reference
+  // above straddles the room's contacts as the bakes do.
+  fs::path room_reference = o.scene;
+  room_reference.replace_extension(".reference.json");
+  if (fs::exists(room_reference)) {
+    const bench::RoomReference room = bench::read_room_reference(room_reference);
+    const std::vector<std::string> names = bench::surface_names(scene::load_scene(o.scene).scene);
+    write_file_atomically(o.out / "reference-surfaces.csv", [&](std::ostream& s) {
+      for (std::size_t k = 0; k < measured.size(); ++k) {
+        const bench::SurfaceMeans means = bench::surface_means(measured[k].second.field, names);
+        bench::write_reference_surfaces_csv(s, rows[k].name, means, room, k == 0);
+        const auto [surface, error] = bench::worst_surface(means, room);
+        std::fprintf(stderr, "%-24s against %s: worst surface %s %.3g\n", rows[k].name.c_str(),
+                     room_reference.filename().string().c_str(), surface.c_str(), error);
+      }
+    });
+    std::printf("wrote %s/reference-surfaces.csv (against %s)\n", o.out.string().c_str(), room_reference.string().c_str());
   }
 
   std::vector<bench::TradePoint> trade;

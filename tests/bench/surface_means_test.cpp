@@ -5,6 +5,7 @@
 #include <cmath>
 #include <filesystem>
 #include <limits>
+#include <sstream>
 #include <stdexcept>
 
 #include <unistd.h>
@@ -57,6 +58,22 @@ TEST(RoomReference, ReadsBackWhatItWrote) {
   EXPECT_EQ(back.finest().at("floor").elements, 8);
   EXPECT_DOUBLE_EQ(back.finest().at("floor").radiosity.x, 1.1);
   EXPECT_THROW(read_room_reference(file), std::runtime_error);
+}
+
+TEST(RoomReference, PointsAreComparedSurfaceBySurface) {
+  RoomReference r;
+  r.levels = {2, 4};
+  r.patches = {2, 8};
+  r.means = {{{"floor", {4.0, 1, {1, 1, 1}}}, {"wall", {2.0, 1, {2, 2, 2}}}},
+             {{"floor", {4.0, 4, {1, 1, 1}}}, {"wall", {2.0, 4, {2, 2, 2}}}}};
+  const SurfaceMeans point{{"floor", {4.0, 3, {1.01, 1, 1}}}, {"wall", {2.0, 2, {2, 2.1, 2}}}};
+  std::ostringstream csv;
+  write_reference_surfaces_csv(csv, "draft", point, r, true);
+  EXPECT_EQ(csv.str(), "point,surface,area,elements,error\ndraft,floor,4,3,0.01\ndraft,wall,2,2,0.05\n");
+  const auto [surface, error] = worst_surface(point, r);
+  EXPECT_EQ(surface, "wall");
+  EXPECT_NEAR(error, 0.05, 1e-12);
+  EXPECT_THROW(worst_surface({{"floor", {4.0, 3, {1, 1, 1}}}}, r), std::invalid_argument);
 }
 
 }  // namespace
