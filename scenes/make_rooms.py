@@ -14,10 +14,12 @@ The scene a user bakes (the default) has each wall as one quad: the bake's meshe
 own rule. The reference (--reference K) is the same geometry with every rectangle already cut into
 the reference's elements: cut along every line where another face of the same plane begins or ends
 (a cabinet's footprint on the floor, its back on the wall, a shelf's back on the wall, a leg's top
-under a table top, a light's edges), then each piece between cuts into equal cells no larger than
-0.8/K m on the room's surfaces and 0.2/K m on the furniture. So no element straddles a contact, and
-K and 2K show how far the reference has converged. It is meant to be solved with a patch size
-larger than every cell (radbake keeps a quad no larger than the patch size as one patch).
+under a table top, a light's edges), then each piece between cuts into cells graded from a quarter
+of the cell size at each cut up to 0.8/K m on the room's surfaces and 0.2/K m on the furniture (see
+subdivide). Faces that lie inside another face of their plane facing the other way (the contact
+faces the loader drops) are left out. So no element straddles a contact, and K and 2K show how far
+the reference has converged. It is meant to be solved with a patch size larger than every cell
+(radbake keeps a quad no larger than the patch size as one patch): scripts/room-reference.
 
 Each face is its own OBJ object, named for what it is (cabinet_top, shelf_bottom, wall_back), so
 report.json's surfaces and patches.csv's surface_name say what is what, and a reference surface has
@@ -232,7 +234,7 @@ def write_room(name, k, out_dir, generator_command):
     lines = ["# %s" % about,
              "# Written by scenes/make_rooms.py (%s); metres, y up. Do not edit: change the generator." % generator_command]
     if k > 0:
-        lines.append("# The reference mesh at K = %d: every face cut along its contacts, cells at most %s m "
+        lines.append("# The reference mesh at K = %d: every face cut along its contacts, graded cells at most %s m "
                      "(room) and %s m (furniture); solve with a patch size larger than any cell." %
                      (k, fmt(0.8 / k), fmt(0.2 / k)))
     lines += ["", "mtllib " + mtl]

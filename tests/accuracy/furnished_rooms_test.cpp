@@ -54,7 +54,7 @@ TEST_P(FurnishedRoom, ReferenceHoldsEverySurfaceWithItsArea) {
     const auto it = ref.finest().find(surface.name);
     ASSERT_NE(it, ref.finest().end()) << surface.name;
     EXPECT_NEAR(it->second.area, surface.area, 1e-9 * surface.area) << surface.name;
-    EXPECT_GT(it->second.elements, 4 * ref.means[0].at(surface.name).elements / 5) << surface.name;
+    EXPECT_GT(it->second.elements, ref.means[0].at(surface.name).elements) << surface.name << ": 2K is no finer than K";
   }
   EXPECT_EQ(ref.finest().size(), solved);
 }
