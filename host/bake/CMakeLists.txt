@@ -3,6 +3,7 @@
 find_package(nlohmann_json 3 REQUIRED)
 add_library(radbake_bake STATIC
   quality.cpp
+  lightmap_settings.cpp
   resolved_settings.cpp
   solve_problem.cpp
   target_connection.cpp
@@ -16,6 +17,7 @@ add_library(radbake_bake STATIC
   quantise_stage.cpp
   link_report.cpp
   solve_stage.cpp
+  display_lightmap.cpp
   display_stage.cpp
   bake_report.cpp
   baker.cpp

@@ -33,6 +33,11 @@ struct BakeOptions {
   std::optional<std::string> ff_method;
   std::optional<int> ff_samples, ff_resolution, ff_bits;
   std::optional<std::string> camera;  // "eye,target,up,fov"
+  // The lightmap (bake/lightmap_settings.h; display only): texels per scene unit, the largest
+  // page side, and the layout ("atlas" or "scene").
+  std::optional<double> texels_per_unit;
+  std::optional<int> lightmap_max_size;
+  std::string uv = "atlas";
   std::string units;                  // --units; empty: the file's or a guess
   std::filesystem::path cache_dir;    // empty: FormFactorCache::default_directory()
   bool use_cache = true;

@@ -5,6 +5,7 @@
 
 #include "bake/bake_state.h"
 #include "bake/capacity_check.h"
+#include "bake/display_lightmap.h"
 #include "bake/patch_table.h"
 #include "bake/resolved_settings.h"
 #include "bake/solve_problem.h"
@@ -115,6 +116,7 @@ BakeResult Baker::bake(const BakeOptions& o) {
   const scene::PatchMesh& mesh = meshed.mesh;
   const std::uint64_t geometry_key = form_factor_stage_key(meshed.form_factor_scene, settings.form_factors);
   const std::uint64_t this_solve_key = solve_key(geometry_key, scene, mesh, settings, o);
+  check_display_lightmap(scene, mesh, settings.lightmap);  // --uv scene's refusals come before the solve
   report.stages.add("mesh", true, seconds_since(start));
   throw_if_interrupted();
   result.warnings = loaded.warnings;
@@ -139,7 +141,7 @@ BakeResult Baker::bake(const BakeOptions& o) {
   // Display, and the tables.
   throw_if_interrupted();
   start = Clock::now();
-  report.display = write_display(out.path(), scene, mesh, radiosity, {o.camera, settings.lightmap_texels_per_patch});
+  report.display = write_display(out.path(), scene, mesh, radiosity, {o.camera, settings.lightmap});
   write_file_atomically(out.path() / "patches.csv", [&](std::ostream& s) { write_patch_table(s, scene, mesh, radiosity); });
   report.stages.add("display", true, seconds_since(start));
 

@@ -1,6 +1,7 @@
 #include "bake/display_stage.h"
 
 #include <algorithm>
+#include <span>
 #include <utility>
 
 #include "bake/json_keys.h"
@@ -8,8 +9,7 @@
 #include "export/scene_glb.h"
 #include "image/image.h"
 #include "io/atomic_file.h"
-#include "lightmap/atlas.h"
-#include "lightmap/bake.h"
+#include "bake/display_lightmap.h"
 #include "render/choose_camera.h"
 #include "render/rasteriser.h"
 #include "render/view_triangles.h"
@@ -54,21 +54,18 @@ DisplayReport write_display(const std::filesystem::path& dir, const scene::Scene
 
   const std::vector<glm::dvec3> vertex = display::vertex_radiosity(mesh, radiosity);
 
-  lightmap::AtlasOptions atlas_options;
-  atlas_options.texels_per_unit = options.lightmap_texels_per_patch / mesh.patch_size;
-  const lightmap::Atlas atlas = lightmap::build_atlas(mesh, atlas_options);
-  lightmap::LightmapValues values;
-  values.per_vertex = vertex;
-  values.per_patch = radiosity;
-  const image::LinearImage lightmap = lightmap::bake_lightmap(atlas, mesh, values, lightmap::Shading::smooth);
+  const DisplayLightmap lightmap = make_display_lightmap(scene, mesh, vertex, options.lightmap);
 
   // One exposure for every picture of the bake, so the view, the atlas and the glb agree.
-  const image::ToneMap tone{bake_exposure(scene, mesh, radiosity, lightmap), image::ToneCurve::clamp};
-  const std::vector<std::uint8_t> lightmap_png = image::encode_png_srgb(lightmap, tone);
-  write_file_atomically(dir / "lightmap.png", [&](std::ostream& s) {
-    s.write(reinterpret_cast<const char*>(lightmap_png.data()), static_cast<std::streamsize>(lightmap_png.size()));
-  });
-  image::write_exr(dir / "lightmap.exr", lightmap);
+  const image::ToneMap tone{bake_exposure(scene, mesh, radiosity, lightmap.pages.front()), image::ToneCurve::clamp};
+  std::vector<std::vector<std::uint8_t>> pngs;
+  for (std::size_t p = 0; p < lightmap.pages.size(); ++p) {
+    pngs.push_back(image::encode_png_srgb(lightmap.pages[p], tone));
+    write_file_atomically(dir / lightmap.png_names[p], [&](std::ostream& s) {
+      s.write(reinterpret_cast<const char*>(pngs.back().data()), static_cast<std::streamsize>(pngs.back().size()));
+    });
+    image::write_exr(dir / lightmap.exr_names[p], lightmap.pages[p]);
+  }
 
   render::RenderOptions render_options;
   render_options.width = options.view_width;
@@ -79,20 +76,20 @@ DisplayReport write_display(const std::filesystem::path& dir, const scene::Scene
   // of two bakes needs (radbake bench's image difference reads it).
   image::write_exr(dir / "view.exr", view);
 
-  exporter::write_scene_glb(dir / "scene.glb", scene, mesh, {vertex, atlas.uv, lightmap_png, tone});
+  std::vector<std::span<const std::uint8_t>> png_spans(pngs.begin(), pngs.end());
+  exporter::write_scene_glb(dir / "scene.glb", scene, mesh, {vertex, lightmap.vertex_uv, png_spans, tone, lightmap.vertex_page});
 
-  return {.files = {"view.png", "lightmap.png", "lightmap.exr", "scene.glb", "view.exr"},
+  std::vector<std::string> files{"view.png"};
+  for (std::size_t p = 0; p < lightmap.pages.size(); ++p) files.push_back(lightmap.png_names[p]), files.push_back(lightmap.exr_names[p]);
+  files.insert(files.end(), {"scene.glb", "view.exr"});
+  return {.files = files,
           .exposure = tone.exposure,
           .tone_map_text = image::to_string(tone),
           .camera_source = camera.description,
           .camera = render::to_string(camera.camera),
           .view_width = view.width,
           .view_height = view.height,
-          .lightmap_width = atlas.width,
-          .lightmap_height = atlas.height,
-          .charts = atlas.charts.size(),
-          .texels_per_unit = atlas.texels_per_unit,
-          .patches_without_texel = atlas.patches_without_texel};
+          .lightmap = lightmap.report};
 }
 
 void to_json(nlohmann::json& j, const DisplayReport& r) {
@@ -100,14 +97,7 @@ void to_json(nlohmann::json& j, const DisplayReport& r) {
        {"tone_map", {{"exposure", r.exposure}, {"curve", "clamp"}, {"text", r.tone_map_text}}},
        {"camera", {{"source", r.camera_source}, {"value", r.camera}}},
        {"view", {{"width", r.view_width}, {"height", r.view_height}}},
-       {"lightmap",
-        {{"width", r.lightmap_width},
-         {"height", r.lightmap_height},
-         {"charts", r.charts},
-         {"texels_per_unit", r.texels_per_unit},
-         {"patches_without_texel", r.patches_without_texel},
-         {"shading", "smooth (vertex radiosity interpolated in each patch), edges dilated"},
-         {"uv", "TEXCOORD_1 in scene.glb; origin top left, v down"}}}};
+       {"lightmap", r.lightmap}};
 }
 
 void from_json(const nlohmann::json& j, DisplayReport& r) {
@@ -115,8 +105,7 @@ void from_json(const nlohmann::json& j, DisplayReport& r) {
   read_keys(j.at("tone_map"), "exposure", r.exposure, "text", r.tone_map_text);
   read_keys(j.at("camera"), "source", r.camera_source, "value", r.camera);
   read_keys(j.at("view"), "width", r.view_width, "height", r.view_height);
-  read_keys(j.at("lightmap"), "width", r.lightmap_width, "height", r.lightmap_height, "charts", r.charts, "texels_per_unit",
-            r.texels_per_unit, "patches_without_texel", r.patches_without_texel);
+  r.lightmap = j.at("lightmap");
 }
 
 }  // namespace radbake::bake

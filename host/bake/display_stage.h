@@ -11,6 +11,7 @@
 #include <glm/vec3.hpp>
 #include <nlohmann/json.hpp>
 
+#include "bake/lightmap_settings.h"
 #include "scene/mesher.h"
 #include "scene/scene.h"
 
@@ -18,7 +19,7 @@ namespace radbake::bake {
 
 struct DisplayOptions {
   std::optional<std::string> camera;     // "eye,target,up,fov"; else the scene's, else a default view
-  double lightmap_texels_per_patch = 4;  // across one patch edge
+  LightmapSettings lightmap;             // resolution and layout (bake/display_lightmap.h)
   int view_width = 768, view_height = 768;
 };
 
@@ -29,10 +30,7 @@ struct DisplayReport {
   std::string tone_map_text;  // image::to_string of the tone map
   std::string camera_source, camera;
   int view_width = 0, view_height = 0;
-  int lightmap_width = 0, lightmap_height = 0;
-  std::size_t charts = 0;
-  double texels_per_unit = 0;
-  int patches_without_texel = 0;
+  nlohmann::json lightmap;  // bake/display_lightmap.cpp writes it: layout, pages, density, atlas use
 };
 void to_json(nlohmann::json& j, const DisplayReport& r);
 void from_json(const nlohmann::json& j, DisplayReport& r);  // throws nlohmann::json::exception

@@ -25,6 +25,7 @@ ResolvedSettings resolve_settings(const BakeOptions& o, const scene::Scene& scen
     throw std::invalid_argument("tolerance " + std::to_string(s.tolerance) + " is not in (0, 1)");
   if (s.form_factor_bits < 1 || s.form_factor_bits > 16)
     throw std::invalid_argument("form-factor bits " + std::to_string(s.form_factor_bits) + " are not in 1..16");
+  s.lightmap = resolve_lightmap_settings(o, scene, s.patch_size, s.lightmap_texels_per_patch);
   return s;
 }
 

@@ -4,6 +4,7 @@
 #include <cstdint>
 
 #include "bake/bake_options.h"
+#include "bake/lightmap_settings.h"
 #include "formfactor/method.h"
 #include "scene/scene.h"
 
@@ -16,6 +17,7 @@ struct ResolvedSettings {
   double tolerance = 0;
   std::uint32_t max_shots = 0;
   double lightmap_texels_per_patch = 4;
+  LightmapSettings lightmap;
 };
 
 // The patch size defaults to a share of the scene's extent, hence the scene. Throws

@@ -107,6 +107,12 @@ void add_bake_command(CLI::App& app) {
   cmd->add_option("--ff-resolution", o->bake.ff_resolution, "hemicube: pixels across the top face")->check(CLI::Range(2, 4096));
   cmd->add_option("--ff-bits", o->bake.ff_bits, "Form-factor mantissa bits: 8, 12 or 16")->check(CLI::IsMember({8, 12, 16}));
   cmd->add_option("--camera", o->bake.camera, "View: eye,target,up,fov (9 coordinates and degrees), e.g. 0,1,4,0,1,0,0,1,0,40");
+  cmd->add_option("--texels-per-unit", o->bake.texels_per_unit,
+                  "Lightmap texels per scene unit (default: 256 across the scene's extent, at least 4 across a patch)");
+  cmd->add_option("--lightmap-max-size", o->bake.lightmap_max_size,
+                  "Largest lightmap page side in texels, 16 to 16384 (default 4096); a larger atlas gets several pages");
+  cmd->add_option("--uv", o->bake.uv,
+                  "Lightmap layout: atlas (default, generated) or scene (the file's own: glTF TEXCOORD_1, OBJ vt)");
   cmd->add_option("--units", o->bake.units, "Scene units: mm, cm, m, or metres per unit");
   cmd->add_option("--threads", o->bake.threads, "Worker threads (default: every core)")->check(CLI::NonNegativeNumber);
   cmd->add_option("--cache", o->cache_dir, "Form-factor cache folder (default: $RADBAKE_CACHE, $XDG_CACHE_HOME/radbake)");

@@ -84,7 +84,16 @@ void check_sizes(const scene::PatchMesh& mesh, const GlbBake& bake) {
     throw std::invalid_argument("scene.glb: " + std::to_string(bake.vertex_radiosity.size()) + " vertex radiosities and " +
                                 std::to_string(bake.lightmap_uv.size()) + " lightmap coordinates for a mesh of " +
                                 std::to_string(n) + " positions");
-  if (bake.lightmap_png.empty()) throw std::invalid_argument("scene.glb: the lightmap PNG is empty");
+  if (bake.lightmap_pngs.empty()) throw std::invalid_argument("scene.glb: no lightmap PNG");
+  for (std::size_t p = 0; p < bake.lightmap_pngs.size(); ++p)
+    if (bake.lightmap_pngs[p].empty()) throw std::invalid_argument("scene.glb: the lightmap PNG of page " + std::to_string(p) + " is empty");
+  if (!bake.lightmap_page.empty() && bake.lightmap_page.size() != n)
+    throw std::invalid_argument("scene.glb: " + std::to_string(bake.lightmap_page.size()) + " lightmap pages for a mesh of " +
+                                std::to_string(n) + " positions");
+  for (int page : bake.lightmap_page)
+    if (page < -1 || page >= static_cast<int>(bake.lightmap_pngs.size()))
+      throw std::invalid_argument("scene.glb: lightmap page " + std::to_string(page) + " of " +
+                                  std::to_string(bake.lightmap_pngs.size()));
   if (!std::isfinite(bake.tone.exposure) || !(bake.tone.exposure > 0.0))
     throw std::invalid_argument("scene.glb: exposure " + std::to_string(bake.tone.exposure) + " is not a finite positive number");
 }
@@ -113,12 +122,15 @@ Normals normals(const scene::Scene& scene, const scene::PatchMesh& mesh, const s
   return n;
 }
 
-int add_primitive(tinygltf::Mesh& out, BufferBuilder& buffer, const std::vector<render::ViewTriangle>& triangles, bool occluders,
-                  const std::map<std::string, int>& attributes, int material) {
+// The triangles of one kind (occluders, or the patches on one lightmap page: page -1 for occluders).
+int add_primitive(tinygltf::Mesh& out, BufferBuilder& buffer, const std::vector<render::ViewTriangle>& triangles, int page,
+                  std::span<const int> vertex_page, const std::map<std::string, int>& attributes, int material) {
   std::vector<std::uint32_t> indices;
-  for (const render::ViewTriangle& t : triangles)
-    if (t.occluder == occluders)
+  for (const render::ViewTriangle& t : triangles) {
+    const int on = t.occluder ? -1 : vertex_page.empty() ? 0 : vertex_page[static_cast<std::size_t>(t.vertices[0])];
+    if (on == page)
       for (int v : t.vertices) indices.push_back(static_cast<std::uint32_t>(v));
+  }
   if (indices.empty()) return 0;
   tinygltf::Primitive p;
   p.attributes = attributes;
@@ -172,41 +184,44 @@ std::vector<std::uint8_t> encode_scene_glb(const scene::Scene& scene, const scen
       {"TEXCOORD_1", buffer.floats(uv1, TINYGLTF_TYPE_VEC2, 2)},
   };
 
-  tinygltf::Image image;
-  image.name = "lightmap";
-  image.mimeType = "image/png";
-  image.bufferView = buffer.view(bake.lightmap_png.data(), bake.lightmap_png.size(), 0);
-  model.images.push_back(image);
   tinygltf::Sampler sampler;
   sampler.magFilter = TINYGLTF_TEXTURE_FILTER_LINEAR;
   sampler.minFilter = TINYGLTF_TEXTURE_FILTER_LINEAR;
   sampler.wrapS = sampler.wrapT = TINYGLTF_TEXTURE_WRAP_CLAMP_TO_EDGE;
   model.samplers.push_back(sampler);
-  tinygltf::Texture texture;
-  texture.source = 0;
-  texture.sampler = 0;
-  model.textures.push_back(texture);
-
+  const std::size_t pages = bake.lightmap_pngs.size();
   tinygltf::Material baked;
-  baked.name = "baked";
   baked.pbrMetallicRoughness.baseColorFactor = {0.0, 0.0, 0.0, 1.0};
   baked.pbrMetallicRoughness.metallicFactor = 0.0;
   baked.pbrMetallicRoughness.roughnessFactor = 1.0;
-  baked.emissiveTexture.index = 0;
   baked.emissiveTexture.texCoord = 1;
   baked.emissiveFactor = {1.0, 1.0, 1.0};
-  model.materials.push_back(baked);
+  tinygltf::Mesh out;
+  out.name = "bake";
+  for (std::size_t p = 0; p < pages; ++p) {
+    const std::string suffix = pages == 1 ? "" : "-" + std::to_string(p);
+    tinygltf::Image image;
+    image.name = "lightmap" + suffix;
+    image.mimeType = "image/png";
+    image.bufferView = buffer.view(bake.lightmap_pngs[p].data(), bake.lightmap_pngs[p].size(), 0);
+    model.images.push_back(image);
+    tinygltf::Texture texture;
+    texture.source = static_cast<int>(p);
+    texture.sampler = 0;
+    model.textures.push_back(texture);
+    baked.name = "baked" + suffix;
+    baked.emissiveTexture.index = static_cast<int>(p);
+    model.materials.push_back(baked);
+    add_primitive(out, buffer, triangles, static_cast<int>(p), bake.lightmap_page, attributes, static_cast<int>(p));
+  }
   tinygltf::Material occluder = baked;
   occluder.name = "occluder";
   occluder.emissiveTexture = tinygltf::TextureInfo();
   occluder.emissiveFactor = {0.0, 0.0, 0.0};
   model.materials.push_back(occluder);
-
-  tinygltf::Mesh out;
-  out.name = "bake";
-  add_primitive(out, buffer, triangles, false, attributes, 0);
   // Occluders use neither the lightmap nor colour: their vertices carry 0 in both.
-  if (add_primitive(out, buffer, triangles, true, attributes, 1) == 0) model.materials.pop_back();
+  if (add_primitive(out, buffer, triangles, -1, bake.lightmap_page, attributes, static_cast<int>(pages)) == 0)
+    model.materials.pop_back();
   model.meshes.push_back(out);
   buffer.finish();
 

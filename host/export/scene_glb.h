@@ -18,6 +18,8 @@
 // - TEXCOORD_1: the lightmap coordinates, as given: (0, 0) the top-left corner of the PNG, v down
 //   (glTF's convention).
 // - The lightmap PNG, embedded (bufferView, image/png), sampled bilinearly, clamped at the edges.
+//   A lightmap of several pages: every page's PNG embedded, and one baked primitive and material
+//   per page ("baked-0", "baked-1" ...; a single page's is "baked"), each emitting its own page.
 //
 // The material, and why: the patches' material is black base colour, metallic 0, roughness 1, and
 // the lightmap as emissiveTexture on texCoord 1 with emissiveFactor 1. Emission is core glTF, so
@@ -43,14 +45,15 @@
 namespace radbake::exporter {
 
 struct GlbBake {
-  std::span<const glm::dvec3> vertex_radiosity;  // per mesh position, linear (display/vertex_radiosity.h)
-  std::span<const glm::dvec2> lightmap_uv;       // per mesh position
-  std::span<const std::uint8_t> lightmap_png;    // the atlas, as encode_png_srgb made it
-  image::ToneMap tone;                           // the PNG's tone map, applied to COLOR_0
+  std::span<const glm::dvec3> vertex_radiosity;                // per mesh position, linear (display/vertex_radiosity.h)
+  std::span<const glm::dvec2> lightmap_uv;                     // per mesh position, on its page
+  std::vector<std::span<const std::uint8_t>> lightmap_pngs;    // [page], as encode_png_srgb made them
+  image::ToneMap tone;                                         // the PNGs' tone map, applied to COLOR_0
+  std::span<const int> lightmap_page = {};                     // per mesh position; empty: every one on page 0
 };
 
-// The .glb bytes. Throws std::invalid_argument on sizes that do not match the mesh, an empty PNG,
-// a non-finite or non-positive exposure, or a NaN radiosity.
+// The .glb bytes. Throws std::invalid_argument on sizes that do not match the mesh, no PNG or an
+// empty one, a page out of range, a non-finite or non-positive exposure, or a NaN radiosity.
 std::vector<std::uint8_t> encode_scene_glb(const scene::Scene& scene, const scene::PatchMesh& mesh, const GlbBake& bake);
 
 // encode_scene_glb, written atomically (host/io/atomic_file.h): std::runtime_error naming the path

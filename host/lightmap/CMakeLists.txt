@@ -3,11 +3,13 @@ find_package(glm CONFIG REQUIRED)
 
 add_library(radbake_lightmap STATIC
   chart_frame.cpp
+  chart_grouping.cpp
   shelf_packer.cpp
   nearest_texel.cpp
   patch_interpolation.cpp
   atlas.cpp
   bake.cpp
+  scene_uv_layout.cpp
 )
 add_library(radbake::lightmap ALIAS radbake_lightmap)
 radbake_host_include_root(radbake_lightmap lightmap)

@@ -26,4 +26,18 @@ struct Packing {
 // Rectangles touch each other: callers add their own gaps to the sizes.
 Packing pack_shelves(const std::vector<RectSize>& rects, int width);
 
+struct PagedPlacement {
+  int page = 0;
+  Placement at;  // within the page
+};
+
+struct PagedPacking {
+  std::vector<PagedPlacement> placements;  // [rect], in input order
+  std::vector<RectSize> pages;             // [page] → the columns and rows it uses
+};
+
+// The same shelves, cut into pages at most `width` × `height`: a shelf that would reach past
+// `height` starts the next page. Every rectangle must fit one page (std::invalid_argument).
+PagedPacking pack_shelf_pages(const std::vector<RectSize>& rects, int width, int height);
+
 }  // namespace radbake::lightmap

@@ -120,6 +120,8 @@ Scene build_scene(RawScene raw, const LoadOptions& options, Diagnostics& out) {
   scene.positions = compact(scene.surfaces, weld.positions);
   scene.materials = std::move(materials);
   scene.camera = raw.camera;
+  scene.lightmap_uvs = std::move(raw.lightmap_uvs);
+  scene.lightmap_uv_attribute = raw.lightmap_uv_attribute;
 
   report_occluders(scene, raw.materials, out);
   if (std::all_of(scene.surfaces.begin(), scene.surfaces.end(),

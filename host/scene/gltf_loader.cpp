@@ -136,6 +136,49 @@ struct Reader {
     return out_indices;
   }
 
+  // TEXCOORD_1, the lightmap layout (scene/lightmap_uvs.h): float, or unsigned byte or short
+  // normalised, as glTF allows; v down as glTF has it.
+  std::vector<glm::dvec2> lightmap_uvs(int index, std::size_t vertex_count, const std::string& where) const {
+    const tinygltf::Accessor& accessor = accessor_at(index, where);
+    std::size_t size = 0;
+    double scale = 1.0;
+    switch (accessor.componentType) {
+      case TINYGLTF_COMPONENT_TYPE_FLOAT: size = 4; break;
+      case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: size = 1, scale = 255.0; break;
+      case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: size = 2, scale = 65535.0; break;
+      default: throw SceneError(file, 0, where + ": TEXCOORD_1 must be float, or unsigned byte or short normalised");
+    }
+    if (accessor.type != TINYGLTF_TYPE_VEC2) throw SceneError(file, 0, where + ": TEXCOORD_1 must be VEC2");
+    if (accessor.count != vertex_count)
+      throw SceneError(file, 0,
+                       where + ": TEXCOORD_1 has " + std::to_string(accessor.count) + " elements for " +
+                           std::to_string(vertex_count) + " positions");
+    std::size_t stride = 0;
+    const unsigned char* data = element(accessor, 2 * size, where, &stride);
+    std::vector<glm::dvec2> uv(accessor.count);
+    for (std::size_t i = 0; i < accessor.count; ++i) {
+      for (std::size_t c = 0; c < 2; ++c) {
+        const unsigned char* at = data + i * stride + c * size;
+        double value = 0.0;
+        if (size == 4) {
+          float f;
+          std::memcpy(&f, at, 4);
+          value = f;
+        } else if (size == 2) {
+          std::uint16_t u16;
+          std::memcpy(&u16, at, 2);
+          value = u16 / scale;
+        } else {
+          value = *at / scale;
+        }
+        if (!std::isfinite(value))
+          throw SceneError(file, 0, where + ": TEXCOORD_1 " + std::to_string(i) + " is not a finite coordinate");
+        uv[i][static_cast<int>(c)] = value;
+      }
+    }
+    return uv;
+  }
+
   void primitive(const tinygltf::Primitive& p, const glm::dmat4& world, const std::string& where, const std::string& object) {
     const int mode = p.mode < 0 ? TINYGLTF_MODE_TRIANGLES : p.mode;
     if (mode != TINYGLTF_MODE_TRIANGLES && mode != TINYGLTF_MODE_TRIANGLE_STRIP && mode != TINYGLTF_MODE_TRIANGLE_FAN) {
@@ -178,6 +221,20 @@ struct Reader {
       face.object = object;
       face.where = "triangle " + std::to_string(t) + " of " + where;
       raw.faces.push_back(std::move(face));
+    }
+    const auto uv1 = p.attributes.find("TEXCOORD_1");
+    if (uv1 == p.attributes.end()) return;
+    const std::vector<glm::dvec2> uv = lightmap_uvs(uv1->second, local.size(), where);
+    raw.lightmap_uv_attribute = "TEXCOORD_1";
+    for (std::size_t t = 0; t < triangles.size(); ++t) {
+      LightmapUvTriangle triangle;
+      for (std::size_t k = 0; k < 3; ++k) {
+        triangle.positions[k] = raw.positions[static_cast<std::size_t>(base) + triangles[t][k]];
+        triangle.uv[k] = uv[triangles[t][k]];
+      }
+      if (mirrored) std::swap(triangle.positions[1], triangle.positions[2]), std::swap(triangle.uv[1], triangle.uv[2]);
+      triangle.where = "triangle " + std::to_string(t) + " of " + where;
+      raw.lightmap_uvs.push_back(std::move(triangle));
     }
   }
 

@@ -41,6 +41,30 @@ void report_unused_vertices(const std::string& file, const ObjScan& scan, Diagno
   }
 }
 
+// OBJ has one UV set, `vt`: the lightmap layout when the user says so (--uv scene). A face whose
+// corners all have one becomes a fan of UV triangles; v flipped, since OBJ's v runs up the image.
+void add_lightmap_uvs(RawScene& raw, const tinyobj::attrib_t& attrib, const std::vector<tinyobj::index_t>& indices,
+                      std::size_t first, const RawFace& face) {
+  const std::size_t count = face.vertices.size();
+  std::vector<glm::dvec2> uv;
+  for (std::size_t k = 0; k < count; ++k) {
+    const int t = indices[first + k].texcoord_index;
+    if (t < 0 || 2 * static_cast<std::size_t>(t) + 1 >= attrib.texcoords.size()) return;
+    uv.emplace_back(attrib.texcoords[2 * static_cast<std::size_t>(t)], 1.0 - attrib.texcoords[2 * static_cast<std::size_t>(t) + 1]);
+  }
+  raw.lightmap_uv_attribute = "vt";
+  for (std::size_t k = 1; k + 1 < count; ++k) {
+    LightmapUvTriangle triangle;
+    const std::size_t corner[3] = {0, k, k + 1};
+    for (std::size_t c = 0; c < 3; ++c) {
+      triangle.positions[c] = raw.positions[static_cast<std::size_t>(face.vertices[corner[c]])];
+      triangle.uv[c] = uv[corner[c]];
+    }
+    triangle.where = face.line > 0 ? "face at line " + std::to_string(face.line) : "face of " + object_label(face.object);
+    raw.lightmap_uvs.push_back(std::move(triangle));
+  }
+}
+
 }  // namespace
 
 RawScene load_obj(const std::filesystem::path& path, Diagnostics& out) {
@@ -127,6 +151,7 @@ RawScene load_obj(const std::filesystem::path& path, Diagnostics& out) {
       for (int v : face.vertices) {
         if (v < 0 || v >= scan.vertex_count) throw SceneError(file, face.line, "vertex index out of range");
       }
+      add_lightmap_uvs(raw, attrib, shape.mesh.indices, offset - count, face);
       raw.faces.push_back(std::move(face));
     }
   }

@@ -37,6 +37,8 @@ struct RawScene {
   std::vector<RawFace> faces;
   std::optional<Camera> camera;
   std::optional<double> format_metres_per_unit;  // glTF: 1
+  std::vector<LightmapUvTriangle> lightmap_uvs;  // Scene::lightmap_uvs, as read
+  std::string lightmap_uv_attribute;
 };
 
 }  // namespace radbake::scene

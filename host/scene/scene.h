@@ -12,6 +12,8 @@
 
 #include <glm/vec3.hpp>
 
+#include "scene/lightmap_uvs.h"
+
 namespace radbake::scene {
 
 // A diffuse material. Reflectance is the radiosity ρ per channel (RGB), in [0, 1): a loader clamps
@@ -76,6 +78,10 @@ struct Scene {
   std::optional<Camera> camera;
   double metres_per_unit = 1.0;
   UnitsSource units_source = UnitsSource::guessed;
+  // The file's own lightmap layout (scene/lightmap_uvs.h), empty if it has none, and where it came
+  // from ("TEXCOORD_1", "vt").
+  std::vector<LightmapUvTriangle> lightmap_uvs;
+  std::string lightmap_uv_attribute;
 
   // Over the positions the surfaces use.
   Bounds bounds() const;

@@ -25,7 +25,7 @@ struct CornellBake {
   image::ToneMap tone{0.5, image::ToneCurve::reinhard};
 
   explicit CornellBake(const std::filesystem::path& path = RADBAKE_PROJECT_SCENES "/cornell-box.obj");
-  GlbBake bake() const { return {vertex_radiosity, lightmap_uv, lightmap_png, tone}; }
+  GlbBake bake() const { return {vertex_radiosity, lightmap_uv, {lightmap_png}, tone}; }
 };
 
 }  // namespace radbake::exporter::testing

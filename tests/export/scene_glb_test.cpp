@@ -149,7 +149,7 @@ TEST(SceneGlb, RefusesInputsThatDoNotMatchTheMesh) {
   bake.lightmap_uv = bake.lightmap_uv.subspan(1);
   EXPECT_THROW(encode_scene_glb(c.scene, c.mesh, bake), std::invalid_argument);
   bake = c.bake();
-  bake.lightmap_png = {};
+  bake.lightmap_pngs = {};
   EXPECT_THROW(encode_scene_glb(c.scene, c.mesh, bake), std::invalid_argument);
   bake = c.bake();
   bake.tone.exposure = 0.0;
