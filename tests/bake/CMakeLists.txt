@@ -3,6 +3,11 @@
 radbake_test_binary(bake SOURCES baker_test.cpp form_factor_stage_test.cpp bake_report_test.cpp white_walls_test.cpp surfaces_test.cpp
                     capacity_check_test.cpp LINKS radbake_bake radbake_scene_test_support
                     PROPERTIES RESOURCE_LOCK qemu)
+# The lightmap's flags through the bake (--texels-per-unit, --lightmap-max-size, --uv scene).
+find_package(TinyGLTF REQUIRED)
+radbake_test_binary(lightmap_flags SOURCES lightmap_flags_test.cpp
+                    LINKS radbake_bake radbake_display radbake_image radbake_scene_test_support TinyGLTF::TinyGLTF
+                    PROPERTIES RESOURCE_LOCK qemu)
 
 # `bake --count-instructions` on the Cortex-M images under QEMU (skipped without them).
 radbake_test_binary(counted_bake SOURCES counted_bake_test.cpp LINKS radbake_bake radbake_scene_test_support

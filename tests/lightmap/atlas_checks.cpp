@@ -14,8 +14,12 @@ std::size_t texel_index(const Atlas& atlas, int x, int y) {
   return static_cast<std::size_t>(y) * static_cast<std::size_t>(atlas.width) + static_cast<std::size_t>(x);
 }
 
-int surface_of(const scene::PatchMesh& mesh, int patch) {
-  return patch < 0 ? -1 : mesh.patches[static_cast<std::size_t>(patch)].surface;
+// The chart a patch is drawn in on this atlas (page), -1 for none. A chart may hold several
+// surfaces (lightmap/chart_grouping.h): what must not touch or leak is another chart.
+int chart_of(const Atlas& atlas, const scene::PatchMesh& mesh, int patch) {
+  if (patch < 0) return -1;
+  const auto surface = static_cast<std::size_t>(mesh.patches[static_cast<std::size_t>(patch)].surface);
+  return surface < atlas.surface_chart.size() ? atlas.surface_chart[surface] : -1;
 }
 
 }  // namespace
@@ -47,8 +51,9 @@ bool inside_convex(const std::vector<glm::dvec2>& polygon, glm::dvec2 point, dou
 
 std::vector<std::string> overlaps(const Atlas& atlas, const scene::PatchMesh& mesh) {
   std::vector<std::string> problems;
-  std::vector<int> owner_surface(atlas.texel_patch.size(), -1);
+  std::vector<int> owner_chart(atlas.texel_patch.size(), -1);
   for (int p = 0; p < static_cast<int>(mesh.patches.size()); ++p) {
+    if (chart_of(atlas, mesh, p) < 0) continue;  // on another page
     const std::vector<glm::dvec2> corners = texel_corners(atlas, mesh, p);
     glm::dvec2 lo = corners[0], hi = corners[0];
     for (const glm::dvec2& c : corners) lo = glm::min(lo, c), hi = glm::max(hi, c);
@@ -57,11 +62,11 @@ std::vector<std::string> overlaps(const Atlas& atlas, const scene::PatchMesh& me
         const glm::dvec2 centre(x + 0.5, y + 0.5);
         const std::size_t t = texel_index(atlas, x, y);
         if (inside_convex(corners, centre, -1e-9)) {
-          const int surface = mesh.patches[static_cast<std::size_t>(p)].surface;
-          if (owner_surface[t] >= 0 && owner_surface[t] != surface)
-            problems.push_back("texel (" + std::to_string(x) + ", " + std::to_string(y) + ") inside surfaces " +
-                               std::to_string(owner_surface[t]) + " and " + std::to_string(surface));
-          owner_surface[t] = surface;
+          const int chart = chart_of(atlas, mesh, p);
+          if (owner_chart[t] >= 0 && owner_chart[t] != chart)
+            problems.push_back("texel (" + std::to_string(x) + ", " + std::to_string(y) + ") inside charts " +
+                               std::to_string(owner_chart[t]) + " and " + std::to_string(chart));
+          owner_chart[t] = chart;
         }
         if (inside_convex(corners, centre, 1e-6) && atlas.texel_patch[t] != p)
           problems.push_back("texel (" + std::to_string(x) + ", " + std::to_string(y) + ") lies inside patch " +
@@ -75,17 +80,17 @@ std::vector<std::string> gutter_violations(const Atlas& atlas, const scene::Patc
   std::vector<std::string> problems;
   for (int y = 0; y < atlas.height; ++y)
     for (int x = 0; x < atlas.width; ++x) {
-      const int here = surface_of(mesh, atlas.texel_patch[texel_index(atlas, x, y)]);
+      const int here = chart_of(atlas, mesh, atlas.texel_patch[texel_index(atlas, x, y)]);
       if (here < 0) continue;
       for (int dy = -padding; dy <= padding; ++dy)
         for (int dx = -padding; dx <= padding; ++dx) {
           const int nx = x + dx, ny = y + dy;
           if (nx < 0 || ny < 0 || nx >= atlas.width || ny >= atlas.height) continue;
-          const int there = surface_of(mesh, atlas.texel_patch[texel_index(atlas, nx, ny)]);
+          const int there = chart_of(atlas, mesh, atlas.texel_patch[texel_index(atlas, nx, ny)]);
           if (there >= 0 && there != here)
-            problems.push_back("texels (" + std::to_string(x) + ", " + std::to_string(y) + ") of surface " +
+            problems.push_back("texels (" + std::to_string(x) + ", " + std::to_string(y) + ") of chart " +
                                std::to_string(here) + " and (" + std::to_string(nx) + ", " + std::to_string(ny) +
-                               ") of surface " + std::to_string(there) + " are too close");
+                               ") of chart " + std::to_string(there) + " are too close");
         }
     }
   return problems;
@@ -97,14 +102,14 @@ std::vector<std::string> patches_without_texel(const Atlas& atlas, const scene::
     if (p >= 0) seen[static_cast<std::size_t>(p)] = true;
   std::vector<std::string> problems;
   for (std::size_t p = 0; p < seen.size(); ++p)
-    if (!seen[p]) problems.push_back("patch " + std::to_string(p) + " holds no texel centre");
+    if (!seen[p] && chart_of(atlas, mesh, static_cast<int>(p)) >= 0) problems.push_back("patch " + std::to_string(p) + " holds no texel centre");
   return problems;
 }
 
 std::vector<std::string> uvs_out_of_range(const Atlas& atlas, const scene::PatchMesh& mesh) {
   std::vector<std::string> problems;
   for (const scene::Patch& patch : mesh.patches)
-    for (int k = 0; k < patch.vertex_count; ++k) {
+    for (int k = 0; k < patch.vertex_count && atlas.surface_chart[static_cast<std::size_t>(patch.surface)] >= 0; ++k) {
       const glm::dvec2 uv = atlas.uv[static_cast<std::size_t>(patch.vertices[static_cast<std::size_t>(k)])];
       if (!(uv.x >= 0.0 && uv.x <= 1.0 && uv.y >= 0.0 && uv.y <= 1.0))
         problems.push_back("vertex " + std::to_string(patch.vertices[static_cast<std::size_t>(k)]) + " has UV (" +
@@ -117,8 +122,9 @@ std::vector<std::string> bilinear_leaks(const Atlas& atlas, const scene::PatchMe
   std::vector<std::string> problems;
   const int steps = std::max(2, static_cast<int>(std::sqrt(per_patch)));
   for (int p = 0; p < static_cast<int>(mesh.patches.size()); ++p) {
+    const int chart = chart_of(atlas, mesh, p);
+    if (chart < 0) continue;  // on another page
     const std::vector<glm::dvec2> c = texel_corners(atlas, mesh, p);
-    const int surface = mesh.patches[static_cast<std::size_t>(p)].surface;
     // Points of the patch on a (steps + 1)² lattice of its bilinear / barycentric parameters,
     // boundary included.
     for (int i = 0; i <= steps; ++i)
@@ -141,9 +147,8 @@ std::vector<std::string> bilinear_leaks(const Atlas& atlas, const scene::PatchMe
               problems.push_back(where + ", which is background");
               continue;
             }
-            const int source_surface = surface_of(mesh, atlas.texel_patch[static_cast<std::size_t>(source)]);
-            if (source_surface != surface)
-              problems.push_back(where + ", which repeats surface " + std::to_string(source_surface));
+            const int source_chart = chart_of(atlas, mesh, atlas.texel_patch[static_cast<std::size_t>(source)]);
+            if (source_chart != chart) problems.push_back(where + ", which repeats chart " + std::to_string(source_chart));
           }
       }
   }

@@ -2,14 +2,14 @@
 # name and line, the mesher's invariants.
 # The scene tests' helpers (where the scenes are, temporary folders, mesh checks) serve the tests of
 # the folders that read scenes too.
-add_library(radbake_scene_test_support STATIC temp_dir.cpp mesh_checks.cpp)
+find_package(TinyGLTF REQUIRED)
+add_library(radbake_scene_test_support STATIC temp_dir.cpp mesh_checks.cpp lightmap_uv_scenes.cpp)
 target_include_directories(radbake_scene_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(radbake_scene_test_support PUBLIC radbake_scene GTest::gtest)
+target_link_libraries(radbake_scene_test_support PUBLIC radbake_scene GTest::gtest PRIVATE TinyGLTF::TinyGLTF)
 target_compile_definitions(radbake_scene_test_support PUBLIC RADBAKE_PROJECT_SCENES="${PROJECT_SOURCE_DIR}/scenes"
                            RADBAKE_SHARED_SCENES="${RADBAKE_SHARED_SCENES}")
 radbake_warnings(radbake_scene_test_support)
 
-find_package(TinyGLTF REQUIRED)
 radbake_test_binary(scene
   SOURCES polygon_test.cpp units_test.cpp cornell_original_test.cpp cornell_box_test.cpp project_cornell_test.cpp
           bad_files_test.cpp obj_policies_test.cpp gltf_test.cpp quad_grid_test.cpp triangle_refine_test.cpp mesher_test.cpp
