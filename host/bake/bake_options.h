@@ -38,8 +38,8 @@ struct BakeOptions {
   std::optional<double> texels_per_unit;
   std::optional<int> lightmap_max_size;
   std::string uv = "atlas";
-  std::string units;                  // --units; empty: the file's or a guess
-  std::filesystem::path cache_dir;    // empty: FormFactorCache::default_directory()
+  std::string units;                // --units; empty: the file's or a guess
+  std::filesystem::path cache_dir;  // empty: FormFactorCache::default_directory()
   bool use_cache = true;
   int threads = 0;
   // Called with a stage's name and the fraction done; never from two threads at once.

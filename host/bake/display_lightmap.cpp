@@ -18,10 +18,8 @@ nlohmann::json common_report(const DisplayLightmap& out, const LightmapSettings&
   nlohmann::json pages = nlohmann::json::array();
   for (std::size_t p = 0; p < out.pages.size(); ++p) {
     all += static_cast<std::size_t>(out.pages[p].width) * static_cast<std::size_t>(out.pages[p].height);
-    pages.push_back({{"png", out.png_names[p]},
-                     {"exr", out.exr_names[p]},
-                     {"width", out.pages[p].width},
-                     {"height", out.pages[p].height}});
+    pages.push_back(
+        {{"png", out.png_names[p]}, {"exr", out.exr_names[p]}, {"width", out.pages[p].width}, {"height", out.pages[p].height}});
   }
   return {{"uv", s.uv},
           {"pages", pages},
@@ -56,7 +54,8 @@ DisplayLightmap from_scene_uvs(const scene::Scene& scene, const scene::PatchMesh
   out.vertex_uv = layout.vertex_uv;
   out.vertex_page.assign(mesh.positions.size(), -1);
   for (const scene::Patch& p : mesh.patches)
-    for (int k = 0; k < p.vertex_count; ++k) out.vertex_page[static_cast<std::size_t>(p.vertices[static_cast<std::size_t>(k)])] = 0;
+    for (int k = 0; k < p.vertex_count; ++k)
+      out.vertex_page[static_cast<std::size_t>(p.vertices[static_cast<std::size_t>(k)])] = 0;
   std::size_t covered = 0;
   for (int t : layout.texel_patch) covered += t >= 0;
   out.report = common_report(out, s, density(mesh, s), layout.texels_per_unit, covered, layout.patches_without_texel);

@@ -80,7 +80,8 @@ DisplayReport write_display(const std::filesystem::path& dir, const scene::Scene
   exporter::write_scene_glb(dir / "scene.glb", scene, mesh, {vertex, lightmap.vertex_uv, png_spans, tone, lightmap.vertex_page});
 
   std::vector<std::string> files{"view.png"};
-  for (std::size_t p = 0; p < lightmap.pages.size(); ++p) files.push_back(lightmap.png_names[p]), files.push_back(lightmap.exr_names[p]);
+  for (std::size_t p = 0; p < lightmap.pages.size(); ++p)
+    files.push_back(lightmap.png_names[p]), files.push_back(lightmap.exr_names[p]);
   files.insert(files.end(), {"scene.glb", "view.exr"});
   return {.files = files,
           .exposure = tone.exposure,

@@ -18,8 +18,8 @@
 namespace radbake::bake {
 
 struct DisplayOptions {
-  std::optional<std::string> camera;     // "eye,target,up,fov"; else the scene's, else a default view
-  LightmapSettings lightmap;             // resolution and layout (bake/display_lightmap.h)
+  std::optional<std::string> camera;  // "eye,target,up,fov"; else the scene's, else a default view
+  LightmapSettings lightmap;          // resolution and layout (bake/display_lightmap.h)
   int view_width = 768, view_height = 768;
 };
 

@@ -37,10 +37,9 @@ LightmapSettings resolve_lightmap_settings(const BakeOptions& o, const scene::Sc
   } else {
     const double per_extent = kTexelsPerExtent / scene.extent(), per_patch = texels_per_patch / patch_size;
     s.texels_per_unit = std::max(per_extent, per_patch);
-    s.texels_per_unit_source = per_extent >= per_patch
-                                   ? "default: " + number(kTexelsPerExtent) + " across the scene's extent"
-                                   : "default: " + number(texels_per_patch) + " across a patch (finer than " +
-                                         number(kTexelsPerExtent) + " across the extent)";
+    s.texels_per_unit_source = per_extent >= per_patch ? "default: " + number(kTexelsPerExtent) + " across the scene's extent"
+                                                       : "default: " + number(texels_per_patch) + " across a patch (finer than " +
+                                                             number(kTexelsPerExtent) + " across the extent)";
   }
   double area = 0;
   for (const scene::Surface& surface : scene.surfaces)
@@ -49,8 +48,8 @@ LightmapSettings resolve_lightmap_settings(const BakeOptions& o, const scene::Sc
   if (texels > kLightmapTexelBudget)
     throw std::invalid_argument("--texels-per-unit " + number(s.texels_per_unit) + ": the solved surfaces (" + number(area) +
                                 " square units) would take about " + number(texels) + " texels, more than " +
-                                number(kLightmapTexelBudget) + "; at most " +
-                                number(std::sqrt(kLightmapTexelBudget / area)) + " texels per unit fit");
+                                number(kLightmapTexelBudget) + "; at most " + number(std::sqrt(kLightmapTexelBudget / area)) +
+                                " texels per unit fit");
   return s;
 }
 

@@ -86,7 +86,8 @@ void check_sizes(const scene::PatchMesh& mesh, const GlbBake& bake) {
                                 std::to_string(n) + " positions");
   if (bake.lightmap_pngs.empty()) throw std::invalid_argument("scene.glb: no lightmap PNG");
   for (std::size_t p = 0; p < bake.lightmap_pngs.size(); ++p)
-    if (bake.lightmap_pngs[p].empty()) throw std::invalid_argument("scene.glb: the lightmap PNG of page " + std::to_string(p) + " is empty");
+    if (bake.lightmap_pngs[p].empty())
+      throw std::invalid_argument("scene.glb: the lightmap PNG of page " + std::to_string(p) + " is empty");
   if (!bake.lightmap_page.empty() && bake.lightmap_page.size() != n)
     throw std::invalid_argument("scene.glb: " + std::to_string(bake.lightmap_page.size()) + " lightmap pages for a mesh of " +
                                 std::to_string(n) + " positions");

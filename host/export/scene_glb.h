@@ -45,11 +45,11 @@
 namespace radbake::exporter {
 
 struct GlbBake {
-  std::span<const glm::dvec3> vertex_radiosity;                // per mesh position, linear (display/vertex_radiosity.h)
-  std::span<const glm::dvec2> lightmap_uv;                     // per mesh position, on its page
-  std::vector<std::span<const std::uint8_t>> lightmap_pngs;    // [page], as encode_png_srgb made them
-  image::ToneMap tone;                                         // the PNGs' tone map, applied to COLOR_0
-  std::span<const int> lightmap_page = {};                     // per mesh position; empty: every one on page 0
+  std::span<const glm::dvec3> vertex_radiosity;              // per mesh position, linear (display/vertex_radiosity.h)
+  std::span<const glm::dvec2> lightmap_uv;                   // per mesh position, on its page
+  std::vector<std::span<const std::uint8_t>> lightmap_pngs;  // [page], as encode_png_srgb made them
+  image::ToneMap tone;                                       // the PNGs' tone map, applied to COLOR_0
+  std::span<const int> lightmap_page = {};                   // per mesh position; empty: every one on page 0
 };
 
 // The .glb bytes. Throws std::invalid_argument on sizes that do not match the mesh, no PNG or an

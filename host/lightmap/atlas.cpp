@@ -129,7 +129,8 @@ void check_options(const scene::PatchMesh& mesh, const AtlasOptions& options) {
 
 double asked_density(const scene::PatchMesh& mesh, const AtlasOptions& options) {
   if (options.texels_per_unit > 0.0) return options.texels_per_unit;
-  if (!(mesh.patch_size > 0.0)) throw std::invalid_argument("lightmap: the mesh has no patch size to derive a texel density from");
+  if (!(mesh.patch_size > 0.0))
+    throw std::invalid_argument("lightmap: the mesh has no patch size to derive a texel density from");
   return 4.0 / mesh.patch_size;
 }
 
@@ -204,8 +205,8 @@ Atlas finish_page(const scene::PatchMesh& mesh, std::vector<Chart> charts, int s
     if (p >= 0) has_texel[static_cast<std::size_t>(p)] = true;
   std::size_t on_page = 0;
   for (const Chart& chart : atlas.charts) on_page += chart.patches.size();
-  atlas.patches_without_texel =
-      static_cast<int>(on_page) - static_cast<int>(std::count(has_texel.begin(), has_texel.end(), true));
+  atlas.patches_without_texel = static_cast<int>(on_page) -
+                                static_cast<int>(std::count(has_texel.begin(), has_texel.end(), true));
   return atlas;
 }
 
@@ -254,8 +255,7 @@ AtlasPages build_atlas_pages(const scene::PatchMesh& mesh, const AtlasOptions& o
     for (const Chart& chart : charts)
       for (int s : chart.surfaces) out.surface_page[static_cast<std::size_t>(s)] = 0;
     out.texels_per_unit = density;
-    out.pages.push_back(
-        finish_page(mesh, std::move(charts), surfaces, layout.width, layout.height, density, options.padding));
+    out.pages.push_back(finish_page(mesh, std::move(charts), surfaces, layout.width, layout.height, density, options.padding));
     return out;
   }
 
@@ -264,7 +264,8 @@ AtlasPages build_atlas_pages(const scene::PatchMesh& mesh, const AtlasOptions& o
   const int room = options.max_size - options.padding;
   const auto largest_slot = [&] {
     int largest = 0;
-    for (const RectSize& f : layout.footprints) largest = std::max({largest, f.width + options.padding, f.height + options.padding});
+    for (const RectSize& f : layout.footprints)
+      largest = std::max({largest, f.width + options.padding, f.height + options.padding});
     return largest;
   };
   while (largest_slot() > room) {

@@ -50,13 +50,13 @@ struct TexelRect {
 };
 
 struct Chart {
-  int surface = 0;           // into Scene::surfaces: the first of `surfaces`
+  int surface = 0;            // into Scene::surfaces: the first of `surfaces`
   std::vector<int> surfaces;  // every surface drawn in the chart, ascending
-  ChartFrame frame;          // the plane and the surface's extent in it
-  TexelRect footprint;       // the texels bilinear filtering can read from inside the surface
-  TexelRect cell;            // the footprint and its share of the gutter: what dilation fills
-  glm::dvec2 origin{0.0};    // texel coordinates of the frame's (min.x, max.y) corner
-  std::vector<int> patches;  // into PatchMesh::patches
+  ChartFrame frame;           // the plane and the surface's extent in it
+  TexelRect footprint;        // the texels bilinear filtering can read from inside the surface
+  TexelRect cell;             // the footprint and its share of the gutter: what dilation fills
+  glm::dvec2 origin{0.0};     // texel coordinates of the frame's (min.x, max.y) corner
+  std::vector<int> patches;   // into PatchMesh::patches
 };
 
 struct Atlas {

@@ -72,8 +72,8 @@ PlanarPatch planar_patch(const scene::PatchMesh& mesh, const scene::Patch& patch
   out.v = glm::cross(n, out.u);
   out.polygon.count = patch.vertex_count;
   for (int k = 0; k < patch.vertex_count; ++k)
-    out.polygon.corners[static_cast<std::size_t>(k)] =
-        out.project(mesh.positions[static_cast<std::size_t>(patch.vertices[static_cast<std::size_t>(k)])]);
+    out.polygon.corners[static_cast<std::size_t>(k)] = out.project(
+        mesh.positions[static_cast<std::size_t>(patch.vertices[static_cast<std::size_t>(k)])]);
   return out;
 }
 
@@ -113,7 +113,8 @@ glm::dvec3 closest_weights(glm::dvec3 p, glm::dvec3 a, glm::dvec3 b, glm::dvec3 
 
 class Locator {
  public:
-  Locator(const scene::Scene& scene, const scene::PatchMesh& mesh) : scene_(scene), mesh_(mesh), patches_(grid()), triangles_(grid()) {
+  Locator(const scene::Scene& scene, const scene::PatchMesh& mesh)
+      : scene_(scene), mesh_(mesh), patches_(grid()), triangles_(grid()) {
     for (std::size_t p = 0; p < mesh.patches.size(); ++p) {
       const scene::Patch& patch = mesh.patches[p];
       planar_.push_back(planar_patch(mesh, patch));
@@ -200,8 +201,8 @@ void check_uvs(const scene::Scene& scene) {
   for (const scene::LightmapUvTriangle& t : scene.lightmap_uvs)
     for (const glm::dvec2& uv : t.uv)
       if (!(uv.x >= -1e-6 && uv.x <= 1 + 1e-6 && uv.y >= -1e-6 && uv.y <= 1 + 1e-6))
-        throw std::invalid_argument("--uv scene: " + attribute + " of " + t.where + " is (" + number(uv.x) + ", " +
-                                    number(uv.y) + "), outside [0, 1]: a lightmap layout must lie on its image");
+        throw std::invalid_argument("--uv scene: " + attribute + " of " + t.where + " is (" + number(uv.x) + ", " + number(uv.y) +
+                                    "), outside [0, 1]: a lightmap layout must lie on its image");
 }
 
 int page_side(const scene::Scene& scene, double texels_per_unit, int max_size, double& used) {
@@ -252,8 +253,9 @@ void rasterise(const scene::Scene& scene, const Locator& locator, SceneUvLayout&
   }
   layout.claimed_texels = static_cast<std::size_t>(std::count(claimed.begin(), claimed.end(), 1));
   layout.overlapped_texels = static_cast<std::size_t>(std::count(strict.begin(), strict.end(), 2));
-  layout.overlap_fraction =
-      layout.claimed_texels ? static_cast<double>(layout.overlapped_texels) / static_cast<double>(layout.claimed_texels) : 0.0;
+  layout.overlap_fraction = layout.claimed_texels
+                                ? static_cast<double>(layout.overlapped_texels) / static_cast<double>(layout.claimed_texels)
+                                : 0.0;
   std::vector<bool> seed(texels);
   for (std::size_t i = 0; i < texels; ++i) seed[i] = layout.texel_patch[i] >= 0;
   layout.texel_source = nearest_seed(seed, n, n);
@@ -265,7 +267,8 @@ SceneUvLayout build_scene_uv_layout(const scene::Scene& scene, const scene::Patc
                                     int max_size) {
   if (!std::isfinite(texels_per_unit) || !(texels_per_unit > 0))
     throw std::invalid_argument("--uv scene: texels per unit must be finite and positive, not " + number(texels_per_unit));
-  if (max_size < 16) throw std::invalid_argument("--uv scene: the page size limit must be at least 16, not " + std::to_string(max_size));
+  if (max_size < 16)
+    throw std::invalid_argument("--uv scene: the page size limit must be at least 16, not " + std::to_string(max_size));
   check_uvs(scene);
   SceneUvLayout layout;
   layout.size = page_side(scene, texels_per_unit, max_size, layout.texels_per_unit);
@@ -283,11 +286,10 @@ SceneUvLayout build_scene_uv_layout(const scene::Scene& scene, const scene::Patc
   for (const auto& [surface, counts] : uncovered)
     if (counts.first > 0) {
       const std::string& name = scene.surfaces.at(static_cast<std::size_t>(surface)).name;
-      throw std::invalid_argument("--uv scene: surface " + (name.empty() ? std::string() : "'" + name + "' ") + "(surface " +
-                                  std::to_string(surface) + ") has no " +
-                                  (scene.lightmap_uv_attribute.empty() ? "lightmap UVs" : scene.lightmap_uv_attribute) +
-                                  " under " + std::to_string(counts.first) + " of its " + std::to_string(counts.second) +
-                                  " patches; --uv atlas makes a layout");
+      throw std::invalid_argument(
+          "--uv scene: surface " + (name.empty() ? std::string() : "'" + name + "' ") + "(surface " + std::to_string(surface) +
+          ") has no " + (scene.lightmap_uv_attribute.empty() ? "lightmap UVs" : scene.lightmap_uv_attribute) + " under " +
+          std::to_string(counts.first) + " of its " + std::to_string(counts.second) + " patches; --uv atlas makes a layout");
     }
 
   rasterise(scene, locator, layout);
@@ -323,8 +325,8 @@ SceneUvLayout build_scene_uv_layout(const scene::Scene& scene, const scene::Patc
   return layout;
 }
 
-image::LinearImage bake_scene_uv_lightmap(const SceneUvLayout& layout, const scene::PatchMesh& mesh,
-                                          const LightmapValues& values, Shading shading) {
+image::LinearImage bake_scene_uv_lightmap(const SceneUvLayout& layout, const scene::PatchMesh& mesh, const LightmapValues& values,
+                                          Shading shading) {
   if (shading == Shading::smooth && values.per_vertex.size() != mesh.positions.size())
     throw std::invalid_argument("lightmap: smooth shading needs one value per mesh vertex (" +
                                 std::to_string(mesh.positions.size()) + "), got " + std::to_string(values.per_vertex.size()));
@@ -344,9 +346,11 @@ image::LinearImage bake_scene_uv_lightmap(const SceneUvLayout& layout, const sce
       const std::array<double, 4> w = interpolation_weights(planar.polygon, planar.project(layout.texel_point[t]));
       value = glm::dvec3(0.0);
       for (int k = 0; k < p.vertex_count; ++k)
-        value += w[static_cast<std::size_t>(k)] * values.per_vertex[static_cast<std::size_t>(p.vertices[static_cast<std::size_t>(k)])];
+        value += w[static_cast<std::size_t>(k)] *
+                 values.per_vertex[static_cast<std::size_t>(p.vertices[static_cast<std::size_t>(k)])];
     }
-    image.set(static_cast<int>(t % static_cast<std::size_t>(n)), static_cast<int>(t / static_cast<std::size_t>(n)), glm::vec3(value));
+    image.set(static_cast<int>(t % static_cast<std::size_t>(n)), static_cast<int>(t / static_cast<std::size_t>(n)),
+              glm::vec3(value));
   }
   for (std::size_t t = 0; t < texels; ++t) {
     const int source = layout.texel_source[t];

@@ -28,17 +28,17 @@ namespace radbake::lightmap {
 inline constexpr double kMaxUvOverlap = 0.01;
 
 struct SceneUvLayout {
-  int size = 0;                          // the page is size × size texels
-  double texels_per_unit = 0.0;          // as used: lower than asked when max_size capped the side
-  std::vector<glm::dvec2> vertex_uv;     // [mesh vertex] → the UV of the file's triangle under it ((0, 0) for occluders)
-  std::vector<int> texel_patch;          // [y · size + x] → the patch under the texel centre, -1 if none
-  std::vector<glm::dvec3> texel_point;   // [y · size + x] → the scene point under it, where texel_patch ≥ 0
-  std::vector<int> texel_source;         // [y · size + x] → the covered texel it repeats (itself when covered), -1 if none
-  std::size_t claimed_texels = 0;        // texel centres inside some UV triangle
-  std::size_t overlapped_texels = 0;     // of those, centres strictly inside two or more
-  double overlap_fraction = 0.0;         // overlapped / claimed
-  int patches_without_texel = 0;         // solved patches no texel centre falls on
-  int patches_across_seam = 0;           // patches whose vertices' UVs disagree with the UV at their centroid by > 1 texel
+  int size = 0;                         // the page is size × size texels
+  double texels_per_unit = 0.0;         // as used: lower than asked when max_size capped the side
+  std::vector<glm::dvec2> vertex_uv;    // [mesh vertex] → the UV of the file's triangle under it ((0, 0) for occluders)
+  std::vector<int> texel_patch;         // [y · size + x] → the patch under the texel centre, -1 if none
+  std::vector<glm::dvec3> texel_point;  // [y · size + x] → the scene point under it, where texel_patch ≥ 0
+  std::vector<int> texel_source;        // [y · size + x] → the covered texel it repeats (itself when covered), -1 if none
+  std::size_t claimed_texels = 0;       // texel centres inside some UV triangle
+  std::size_t overlapped_texels = 0;    // of those, centres strictly inside two or more
+  double overlap_fraction = 0.0;        // overlapped / claimed
+  int patches_without_texel = 0;        // solved patches no texel centre falls on
+  int patches_across_seam = 0;          // patches whose vertices' UVs disagree with the UV at their centroid by > 1 texel
 };
 
 // Throws std::invalid_argument as above, or for texels_per_unit not finite and positive or
@@ -48,7 +48,7 @@ SceneUvLayout build_scene_uv_layout(const scene::Scene& scene, const scene::Patc
 
 // The page: each covered texel the value at its scene point (smooth: interpolated in its patch
 // from per-vertex values; flat: the patch's), every other texel its nearest covered texel's.
-image::LinearImage bake_scene_uv_lightmap(const SceneUvLayout& layout, const scene::PatchMesh& mesh,
-                                          const LightmapValues& values, Shading shading = Shading::smooth);
+image::LinearImage bake_scene_uv_lightmap(const SceneUvLayout& layout, const scene::PatchMesh& mesh, const LightmapValues& values,
+                                          Shading shading = Shading::smooth);
 
 }  // namespace radbake::lightmap

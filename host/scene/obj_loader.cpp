@@ -50,7 +50,8 @@ void add_lightmap_uvs(RawScene& raw, const tinyobj::attrib_t& attrib, const std:
   for (std::size_t k = 0; k < count; ++k) {
     const int t = indices[first + k].texcoord_index;
     if (t < 0 || 2 * static_cast<std::size_t>(t) + 1 >= attrib.texcoords.size()) return;
-    uv.emplace_back(attrib.texcoords[2 * static_cast<std::size_t>(t)], 1.0 - attrib.texcoords[2 * static_cast<std::size_t>(t) + 1]);
+    uv.emplace_back(attrib.texcoords[2 * static_cast<std::size_t>(t)],
+                    1.0 - attrib.texcoords[2 * static_cast<std::size_t>(t) + 1]);
   }
   raw.lightmap_uv_attribute = "vt";
   for (std::size_t k = 1; k + 1 < count; ++k) {

@@ -46,9 +46,14 @@ const char* const kFullReport = R"({
     "tone_map": {"exposure": 1.5, "curve": "clamp", "text": "exposure 1.5, clamp"},
     "camera": {"source": "option", "value": "278,273,-800,278,273,0,0,1,0,39"},
     "view": {"width": 768, "height": 640},
-    "lightmap": {"width": 512, "height": 256, "charts": 9, "texels_per_unit": 0.05, "patches_without_texel": 3,
+    "lightmap": {"uv": "atlas", "uv_source": "generated: charts of surfaces of one material whose normals stay within 30° of the chart's mean",
+                 "pages": [{"png": "lightmap-0.png", "exr": "lightmap-0.exr", "width": 512, "height": 256, "charts": 7},
+                           {"png": "lightmap-1.png", "exr": "lightmap-1.exr", "width": 128, "height": 64, "charts": 2}],
+                 "charts": 9, "texels_per_unit": 0.05, "texels_per_unit_asked": 0.05,
+                 "texels_per_unit_source": "--texels-per-unit", "max_size": 512, "covered_texels": 100000, "texels": 139264,
+                 "atlas_use": 0.718, "patches_without_texel": 3,
                  "shading": "smooth (vertex radiosity interpolated in each patch), edges dilated",
-                 "uv": "TEXCOORD_1 in scene.glb; origin top left, v down"}
+                 "uv_in_glb": "TEXCOORD_1 in scene.glb; origin top left, v down"}
   },
   "stages": [{"stage": "load", "ran": true, "seconds": 0.01},
              {"stage": "form_factors", "ran": false, "seconds": 0.0, "note": "from the form-factor cache"}],
@@ -69,6 +74,7 @@ TEST(BakeReport, ReadsBackEverySectionItWrites) {
   EXPECT_EQ(read.solve.stop, "converged");
   EXPECT_EQ(read.link.bytes_sent, 5000u);
   EXPECT_EQ(read.display.camera, "278,273,-800,278,273,0,0,1,0,39");
+  EXPECT_EQ(read.display.lightmap["pages"][1]["png"], "lightmap-1.png");
   ASSERT_EQ(read.stages.entries.size(), 2u);
   EXPECT_EQ(read.stages.entries[1].note, "from the form-factor cache");
   EXPECT_EQ(read.stages.reused(), std::vector<std::string>{"form_factors"});

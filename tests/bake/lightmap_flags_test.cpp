@@ -50,9 +50,9 @@ TEST(LightmapFlags, ADensityOrPageLimitChangeRunsOnlyTheDisplayAndWritesPages) {
   EXPECT_EQ(one["pages"][0]["png"], "lightmap.png");
   EXPECT_TRUE(std::filesystem::exists(o.out / "lightmap.png"));
 
-  // Twice the density and a page limit of 256: several pages, the density kept.
+  // Twice the density (a wall 512 texels across) and pages of at most 600: several, the density kept.
   o.texels_per_unit = 2 * 256 / 559.2;
-  o.lightmap_max_size = 256;
+  o.lightmap_max_size = 600;
   const BakeResult r = Baker().bake(o);
   EXPECT_EQ(r.report.stages.ran(), (std::vector<std::string>{"load", "mesh", "display"}));
   EXPECT_EQ(radiosity_of(o.out), solved);
@@ -67,8 +67,8 @@ TEST(LightmapFlags, ADensityOrPageLimitChangeRunsOnlyTheDisplayAndWritesPages) {
     const image::LinearImage exr = image::read_exr(o.out / page["exr"].get<std::string>());
     EXPECT_EQ(exr.width, page["width"].get<int>());
     EXPECT_EQ(exr.height, page["height"].get<int>());
-    EXPECT_LE(exr.width, 256);
-    EXPECT_LE(exr.height, 256);
+    EXPECT_LE(exr.width, 600);
+    EXPECT_LE(exr.height, 600);
     EXPECT_EQ(image::read_png(o.out / page["png"].get<std::string>()).width, exr.width);
     charts += page["charts"].get<std::size_t>();
   }
@@ -110,9 +110,11 @@ TEST(LightmapFlags, BadValuesAreRefusedByName) {
   EXPECT_EQ(refusal(o), "--texels-per-unit 0: not a finite positive density");
   o.texels_per_unit = std::nan("");
   EXPECT_EQ(refusal(o).rfind("--texels-per-unit nan: ", 0), 0u) << refusal(o);
-  // The box's solved area (about 1.7 million square millimetres) at 10 texels a millimetre.
+  // The box's solved area (1.92 million square millimetres) at 10 texels a millimetre.
   o.texels_per_unit = 10;
-  EXPECT_NE(refusal(o).find("texels, more than 6.71089e+07; at most 6."), std::string::npos) << refusal(o);
+  EXPECT_EQ(refusal(o),
+            "--texels-per-unit 10: the solved surfaces (1.9207e+06 square units) would take about 1.9207e+08 texels, more "
+            "than 6.71089e+07; at most 5.911 texels per unit fit");
   o = {};
   o.lightmap_max_size = 8;
   EXPECT_EQ(refusal(o), "--lightmap-max-size 8: a page side must be in [16, 16384] texels");

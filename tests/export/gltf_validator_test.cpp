@@ -74,6 +74,23 @@ TEST_F(GltfValidator, FindsNoErrorsInAGlbWithOccluders) {
   EXPECT_NE(v.output.find(file.string() + ": errors 0,"), std::string::npos) << v.output;
 }
 
+// A lightmap of two pages (surfaces alternating between them): two images, two baked materials,
+// a primitive each.
+TEST_F(GltfValidator, FindsNoErrorsInAGlbOfTwoLightmapPages) {
+  const testing::CornellBake c;
+  std::vector<int> page;
+  for (int surface : c.mesh.vertex_surface) page.push_back(surface % 2);
+  GlbBake bake = c.bake();
+  bake.lightmap_pngs = {c.lightmap_png, c.lightmap_png};
+  bake.lightmap_page = page;
+  const std::filesystem::path file = scene::testing::fresh_temp_dir() / "scene.glb";
+  write_scene_glb(file, c.scene, c.mesh, bake);
+  const Validation v = validate(file);
+  std::cout << v.output;
+  EXPECT_EQ(v.status, 0) << v.output;
+  EXPECT_NE(v.output.find(file.string() + ": errors 0,"), std::string::npos) << v.output;
+}
+
 // The check can fail: the same file with its binary chunk cut short is an error.
 TEST_F(GltfValidator, ReportsErrorsInATruncatedGlb) {
   const testing::CornellBake c;

@@ -132,7 +132,7 @@ TEST(SceneGlb, PutsOccludersInTheirOwnBlackPrimitive) {
   const std::vector<glm::dvec3> radiosity(8, glm::dvec3(0.25));
   const std::vector<glm::dvec2> uv(8, glm::dvec2(0.5));
   const std::vector<std::uint8_t> png = cornell().lightmap_png;
-  const tinygltf::Model m = read_back(encode_scene_glb(s, mesh, {radiosity, uv, png, {2.0, image::ToneCurve::clamp}}));
+  const tinygltf::Model m = read_back(encode_scene_glb(s, mesh, {radiosity, uv, {png}, {2.0, image::ToneCurve::clamp}}));
   ASSERT_EQ(m.meshes[0].primitives.size(), 2u);
   const tinygltf::Primitive& occluder = m.meshes[0].primitives[1];
   EXPECT_EQ(m.accessors[static_cast<std::size_t>(occluder.indices)].count, 6u);  // the square, ear-clipped
@@ -159,6 +159,47 @@ TEST(SceneGlb, RefusesInputsThatDoNotMatchTheMesh) {
   bake = c.bake();
   bake.vertex_radiosity = broken;
   EXPECT_THROW(encode_scene_glb(c.scene, c.mesh, bake), std::invalid_argument);
+  // A page the PNGs do not have, and pages for the wrong number of positions.
+  const std::vector<int> page_two(c.mesh.positions.size(), 2);
+  bake = c.bake();
+  bake.lightmap_pngs = {c.lightmap_png, c.lightmap_png};
+  bake.lightmap_page = page_two;
+  EXPECT_THROW(encode_scene_glb(c.scene, c.mesh, bake), std::invalid_argument);
+  bake.lightmap_page = std::span<const int>(page_two).subspan(1);
+  EXPECT_THROW(encode_scene_glb(c.scene, c.mesh, bake), std::invalid_argument);
+}
+
+// Two pages: a baked primitive and material per page, each emitting its own image, and every
+// patch triangle in the primitive of its vertices' page.
+TEST(SceneGlb, ALightmapOfTwoPagesGetsAMaterialAndAPrimitiveEach) {
+  const CornellBake& c = cornell();
+  std::vector<int> page;
+  for (int surface : c.mesh.vertex_surface) page.push_back(surface % 2);
+  GlbBake bake = c.bake();
+  bake.lightmap_pngs = {c.lightmap_png, c.lightmap_png};
+  bake.lightmap_page = page;
+  const tinygltf::Model m = read_back(encode_scene_glb(c.scene, c.mesh, bake));
+  ASSERT_EQ(m.images.size(), 2u);
+  EXPECT_EQ(m.images[1].name, "lightmap-1");
+  ASSERT_EQ(m.meshes[0].primitives.size(), 2u);  // the project's box has no occluders
+  std::size_t indices = 0;
+  for (int p = 0; p < 2; ++p) {
+    const tinygltf::Primitive& primitive = m.meshes[0].primitives[static_cast<std::size_t>(p)];
+    const tinygltf::Material& material = m.materials[static_cast<std::size_t>(primitive.material)];
+    EXPECT_EQ(material.name, "baked-" + std::to_string(p));
+    EXPECT_EQ(m.textures[static_cast<std::size_t>(material.emissiveTexture.index)].source, p);
+    const tinygltf::Accessor& a = m.accessors[static_cast<std::size_t>(primitive.indices)];
+    const tinygltf::BufferView& v = m.bufferViews[static_cast<std::size_t>(a.bufferView)];
+    for (std::size_t i = 0; i < a.count; ++i) {
+      std::uint32_t vertex;
+      std::memcpy(&vertex, m.buffers[0].data.data() + v.byteOffset + a.byteOffset + 4 * i, 4);
+      ASSERT_EQ(page[vertex], p);
+    }
+    indices += a.count;
+  }
+  std::size_t patch_triangles = 0;
+  for (const scene::Patch& patch : c.mesh.patches) patch_triangles += patch.vertex_count - 2;
+  EXPECT_EQ(indices, 3 * patch_triangles);
 }
 
 TEST(SceneGlb, WritesAtomicallyAndNamesAnUnwritablePath) {

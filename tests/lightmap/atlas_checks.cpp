@@ -88,9 +88,9 @@ std::vector<std::string> gutter_violations(const Atlas& atlas, const scene::Patc
           if (nx < 0 || ny < 0 || nx >= atlas.width || ny >= atlas.height) continue;
           const int there = chart_of(atlas, mesh, atlas.texel_patch[texel_index(atlas, nx, ny)]);
           if (there >= 0 && there != here)
-            problems.push_back("texels (" + std::to_string(x) + ", " + std::to_string(y) + ") of chart " +
-                               std::to_string(here) + " and (" + std::to_string(nx) + ", " + std::to_string(ny) +
-                               ") of chart " + std::to_string(there) + " are too close");
+            problems.push_back("texels (" + std::to_string(x) + ", " + std::to_string(y) + ") of chart " + std::to_string(here) +
+                               " and (" + std::to_string(nx) + ", " + std::to_string(ny) + ") of chart " + std::to_string(there) +
+                               " are too close");
         }
     }
   return problems;
@@ -102,7 +102,8 @@ std::vector<std::string> patches_without_texel(const Atlas& atlas, const scene::
     if (p >= 0) seen[static_cast<std::size_t>(p)] = true;
   std::vector<std::string> problems;
   for (std::size_t p = 0; p < seen.size(); ++p)
-    if (!seen[p] && chart_of(atlas, mesh, static_cast<int>(p)) >= 0) problems.push_back("patch " + std::to_string(p) + " holds no texel centre");
+    if (!seen[p] && chart_of(atlas, mesh, static_cast<int>(p)) >= 0)
+      problems.push_back("patch " + std::to_string(p) + " holds no texel centre");
   return problems;
 }
 

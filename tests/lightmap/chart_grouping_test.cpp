@@ -52,8 +52,8 @@ TEST(ChartGrouping, AUvSphereGetsFarFewerChartsThanTrianglesAndFillsItsAtlas) {
   };
   options.chart_cone_degrees = 0.0;
   const AtlasPages alone = build_atlas_pages(s.mesh, options);
-  std::cout << "UV sphere 24 x 12: " << page.charts.size() << " charts, atlas use " << use_of(page) << " (one chart a surface: "
-            << alone.charts() << " charts, use " << use_of(alone.pages[0]) << ")\n";
+  std::cout << "UV sphere 24 x 12: " << page.charts.size() << " charts, atlas use " << use_of(page)
+            << " (one chart a surface: " << alone.charts() << " charts, use " << use_of(alone.pages[0]) << ")\n";
   // A 30° cone holds a cap of a fifteenth of the sphere or more: at most a tenth of the triangles.
   EXPECT_LE(page.charts.size(), static_cast<std::size_t>(triangles / 10));
   // Covered texels over all texels: measured 0.498 (one chart a surface: 0.505, the caps' round
@@ -66,7 +66,8 @@ TEST(ChartGrouping, AUvSphereGetsFarFewerChartsThanTrianglesAndFillsItsAtlas) {
   // Every member of a chart within the cone of the chart's mean normal.
   for (const Chart& chart : page.charts)
     for (int p : chart.patches)
-      EXPECT_GE(glm::dot(s.mesh.patches[static_cast<std::size_t>(p)].normal, chart.frame.normal), std::cos(glm::radians(30.0)) - 1e-12);
+      EXPECT_GE(glm::dot(s.mesh.patches[static_cast<std::size_t>(p)].normal, chart.frame.normal),
+                std::cos(glm::radians(30.0)) - 1e-12);
 }
 
 // At a quarter of that density, where a triangle is about 4 texels, the gutters round one chart a

@@ -144,8 +144,9 @@ TEST(SceneUvLayout, RefusesASceneWithoutLightmapUvs) {
   const auto dir = scene::testing::fresh_temp_dir();
   scene::testing::write_file(dir, "a.mtl", "newmtl lamp\nKd 0 0 0\nKe 1 1 1\nnewmtl grey\nKd 0.5 0.5 0.5\n");
   const auto obj = scene::testing::write_file(
-      dir, "a.obj", "mtllib a.mtl\nv 0 0 0\nv 0 0 1\nv 1 0 1\nv 1 0 0\nv 0 1 0\nv 1 1 0\nv 1 1 1\nv 0 1 1\n"
-                    "usemtl grey\nf 1 2 3 4\nusemtl lamp\nf 5 6 7 8\n");
+      dir, "a.obj",
+      "mtllib a.mtl\nv 0 0 0\nv 0 0 1\nv 1 0 1\nv 1 0 0\nv 0 1 0\nv 1 1 0\nv 1 1 1\nv 0 1 1\n"
+      "usemtl grey\nf 1 2 3 4\nusemtl lamp\nf 5 6 7 8\n");
   const scene::Scene s = scene::load_scene(obj).scene;
   const scene::PatchMesh mesh = scene::mesh_scene(s, {0.5});
   try {

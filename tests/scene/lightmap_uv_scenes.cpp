@@ -46,15 +46,17 @@ void add_quad(tinygltf::Model& m, std::vector<unsigned char>& bytes, const std::
   m.accessors.back().maxValues = {-1e9, -1e9, -1e9};
   for (const glm::dvec3& c : corners)
     for (int k = 0; k < 3; ++k) {
-      m.accessors.back().minValues[static_cast<std::size_t>(k)] = std::min(m.accessors.back().minValues[static_cast<std::size_t>(k)], c[k]);
-      m.accessors.back().maxValues[static_cast<std::size_t>(k)] = std::max(m.accessors.back().maxValues[static_cast<std::size_t>(k)], c[k]);
+      m.accessors.back().minValues[static_cast<std::size_t>(k)] = std::min(
+          m.accessors.back().minValues[static_cast<std::size_t>(k)], c[k]);
+      m.accessors.back().maxValues[static_cast<std::size_t>(k)] = std::max(
+          m.accessors.back().maxValues[static_cast<std::size_t>(k)], c[k]);
     }
   primitive.attributes["POSITION"] = positions;
   if (uv) {
     std::vector<float> t;
     for (const glm::dvec2& c : *uv) t.insert(t.end(), {float(c.x), float(c.y)});
-    primitive.attributes["TEXCOORD_1"] =
-        accessor(view(t.data(), t.size() * 4), TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC2, 4);
+    primitive.attributes["TEXCOORD_1"] = accessor(view(t.data(), t.size() * 4), TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC2,
+                                                  4);
   }
   const std::uint16_t indices[6] = {0, 1, 2, 0, 2, 3};
   primitive.indices = accessor(view(indices, sizeof indices), TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT, TINYGLTF_TYPE_SCALAR, 6);
@@ -138,7 +140,8 @@ std::filesystem::path write_uv_sphere_obj(const std::filesystem::path& dir, int 
   // The lamp: a small square at the centre facing down.
   const double h = 0.1 * radius;
   obj << "o lamp\nusemtl lamp\n";
-  obj << "v " << -h << " 0 " << -h << "\nv " << h << " 0 " << -h << "\nv " << h << " 0 " << h << "\nv " << -h << " 0 " << h << '\n';
+  obj << "v " << -h << " 0 " << -h << "\nv " << h << " 0 " << -h << "\nv " << h << " 0 " << h << "\nv " << -h << " 0 " << h
+      << '\n';
   obj << "f " << south + 1 << ' ' << south + 2 << ' ' << south + 3 << ' ' << south + 4 << '\n';
   write_file(dir, "sphere.mtl", "newmtl wall\nKd 0.6 0.6 0.6\nnewmtl lamp\nKd 0 0 0\nKe 10 10 10\n");
   return write_file(dir, "sphere.obj", obj.str());
