@@ -224,7 +224,15 @@ struct Reader {
     }
     const auto uv1 = p.attributes.find("TEXCOORD_1");
     if (uv1 == p.attributes.end()) return;
-    const std::vector<glm::dvec2> uv = lightmap_uvs(uv1->second, local.size(), where);
+    // Only --uv scene reads them: a malformed set is noted and left out (that bake then names the
+    // surface it lacks), not a reason to refuse the file.
+    std::vector<glm::dvec2> uv;
+    try {
+      uv = lightmap_uvs(uv1->second, local.size(), where);
+    } catch (const SceneError& e) {
+      out.push_back({file, 0, Action::noted, e.reason() + ": the lightmap UVs are left out"});
+      return;
+    }
     raw.lightmap_uv_attribute = "TEXCOORD_1";
     for (std::size_t t = 0; t < triangles.size(); ++t) {
       LightmapUvTriangle triangle;
