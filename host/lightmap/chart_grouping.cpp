@@ -74,7 +74,9 @@ std::vector<std::vector<int>> group_chart_surfaces(const scene::PatchMesh& mesh,
         if (!tried.insert(c).second || charted[static_cast<std::size_t>(c)] || !candidate.solved ||
             candidate.material != info[seed].material)
           continue;
-        const glm::dvec3 mean = glm::normalize(sum + candidate.weighted);
+        const glm::dvec3 summed = sum + candidate.weighted;
+        if (!(glm::length(summed) > 0.0)) continue;  // facing opposite ways: no mean to be near
+        const glm::dvec3 mean = glm::normalize(summed);
         const auto within = [&](int s) { return glm::dot(info[static_cast<std::size_t>(s)].normal, mean) >= cos_cone; };
         if (!within(c) || !std::all_of(members.begin(), members.end(), within)) continue;
         members.push_back(c);

@@ -80,3 +80,13 @@ foreach(case
   add_test(NAME cli_bake_names_the_problem_of_${name} COMMAND radbake bake ${args})
   set_tests_properties(cli_bake_names_the_problem_of_${name} PROPERTIES PASS_REGULAR_EXPRESSION "${says}")
 endforeach()
+
+# The lightmap's flags as a user gives them: a bad value refused with a non-zero exit and a message
+# naming the flag (two tests: CTest checks either the status or the output), before any work.
+set(_lightmap_args ${PROJECT_SOURCE_DIR}/scenes/cornell-box.obj --out ${CMAKE_CURRENT_BINARY_DIR}/lightmap-x --quiet
+    --lightmap-max-size 8)
+add_test(NAME cli_bake_refuses_a_lightmap_max_size_of_8 COMMAND radbake bake ${_lightmap_args})
+set_tests_properties(cli_bake_refuses_a_lightmap_max_size_of_8 PROPERTIES WILL_FAIL TRUE)
+add_test(NAME cli_bake_names_the_lightmap_max_size_flag COMMAND radbake bake ${_lightmap_args})
+set_tests_properties(cli_bake_names_the_lightmap_max_size_flag PROPERTIES
+  PASS_REGULAR_EXPRESSION "--lightmap-max-size 8: a page side must be in \\[16, 16384\\] texels")
