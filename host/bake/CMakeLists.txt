@@ -4,6 +4,7 @@
 find_package(nlohmann_json 3 REQUIRED)
 add_library(radbake_bake STATIC
   quality.cpp
+  lightmap_settings.cpp
   resolved_settings.cpp
   solve_problem.cpp
   target_connection.cpp
@@ -17,6 +18,7 @@ add_library(radbake_bake STATIC
   quantise_stage.cpp
   link_report.cpp
   solve_stage.cpp
+  display_lightmap.cpp
   display_stage.cpp
   bake_report.cpp
   stage.cpp
@@ -35,7 +37,7 @@ file(GLOB radbake_bake_stage_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DI
 add_library(radbake_bake_stages OBJECT ${radbake_bake_stage_sources})
 target_include_directories(radbake_bake_stages PRIVATE ${PROJECT_BINARY_DIR}/include-roots/bake)
 target_link_libraries(radbake_bake_stages PRIVATE radbake_target radbake_formfactor radbake_scene radbake_fixed radbake_io
-                      nlohmann_json::nlohmann_json)
+                      nlohmann_json::nlohmann_json radbake_display radbake_lightmap radbake_render radbake_export radbake_image)
 target_compile_features(radbake_bake_stages PRIVATE cxx_std_20)
 radbake_warnings(radbake_bake_stages)
 target_sources(radbake_bake INTERFACE $<TARGET_OBJECTS:radbake_bake_stages>)

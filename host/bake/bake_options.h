@@ -33,8 +33,13 @@ struct BakeOptions {
   std::optional<std::string> ff_method;
   std::optional<int> ff_samples, ff_resolution, ff_bits;
   std::optional<std::string> camera;  // "eye,target,up,fov"
-  std::string units;                  // --units; empty: the file's or a guess
-  std::filesystem::path cache_dir;    // empty: FormFactorCache::default_directory()
+  // The lightmap (bake/lightmap_settings.h; display only): texels per scene unit, the largest
+  // page side, and the layout ("atlas" or "scene").
+  std::optional<double> texels_per_unit;
+  std::optional<int> lightmap_max_size;
+  std::string uv = "atlas";
+  std::string units;                // --units; empty: the file's or a guess
+  std::filesystem::path cache_dir;  // empty: FormFactorCache::default_directory()
   bool use_cache = true;
   int threads = 0;
   // Called with a stage's name and the fraction done; never from two threads at once.

@@ -15,7 +15,7 @@ StageOutcome display(BakeContext& ctx) {
   const scene::PatchMesh& mesh = ctx.artefacts.get<MeshedScene>().mesh;
   const std::vector<glm::dvec3>& radiosity = ctx.artefacts.get<PatchRadiosity>().rgb;
   ctx.report.display = write_display(ctx.out, scene, mesh, radiosity,
-                                     {ctx.options.camera, ctx.artefacts.get<ResolvedSettings>().lightmap_texels_per_patch});
+                                     {ctx.options.camera, ctx.artefacts.get<ResolvedSettings>().lightmap});
   write_file_atomically(ctx.out / "patches.csv", [&](std::ostream& s) { write_patch_table(s, scene, mesh, radiosity); });
   return {};
 }

@@ -1,5 +1,6 @@
 // Cut the scene into patches. The mesh's geometry key (the form factors' cache key) is what a
 // re-bake compares first: a geometry change redoes everything after this.
+#include "bake/display_lightmap.h"
 #include "bake/resolved_settings.h"
 #include "bake/scene_stage.h"
 #include "bake/stage.h"
@@ -13,6 +14,7 @@ StageOutcome mesh(BakeContext& ctx) {
   const MeshedScene& meshed = ctx.artefacts.put(run_mesh_stage(ctx.options.scene, loaded.scene, settings.patch_size));
   ctx.artefacts.put(
       GeometryKey{form_factor_stage_key(meshed.form_factor_scene, settings.form_factors), meshed.mesh.patches.size()});
+  check_display_lightmap(loaded.scene, meshed.mesh, settings.lightmap);  // --uv scene's refusals come before the solve
   ctx.report.scene = scene_report(ctx.options.scene, loaded, meshed.mesh, settings.patch_size);
   ctx.report.surfaces = surface_reports(loaded.scene, meshed.mesh);
   return {};
