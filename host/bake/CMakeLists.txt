@@ -7,6 +7,7 @@ add_library(radbake_bake STATIC
   solve_problem.cpp
   target_connection.cpp
   capacity_check.cpp
+  output_inputs.cpp
   bake_state.cpp
   stage_rule.cpp
   stage_log.cpp

@@ -5,6 +5,7 @@
 
 #include "bake/bake_state.h"
 #include "bake/capacity_check.h"
+#include "bake/output_inputs.h"
 #include "bake/patch_table.h"
 #include "bake/resolved_settings.h"
 #include "bake/solve_problem.h"
@@ -108,6 +109,7 @@ BakeResult Baker::bake(const BakeOptions& o) {
   auto start = Clock::now();
   const LoadedScene loaded = run_load_stage(o.scene, o.units);
   const scene::Scene& scene = loaded.scene;
+  check_output_keeps_inputs(o.out, scene);  // before anything is computed or written
   const ResolvedSettings settings = resolve_settings(o, scene);
   report.stages.add("load", true, seconds_since(start));
   start = Clock::now();

@@ -2,6 +2,8 @@
 
 #include <stdexcept>
 
+#include <glm/glm.hpp>
+
 #include "bake/json_keys.h"
 #include "formfactor/from_mesh.h"
 #include "scene/load_scene.h"
@@ -17,6 +19,39 @@ const char* units_source_name(scene::UnitsSource s) {
     case scene::UnitsSource::guessed: return "guessed";
   }
   return "?";
+}
+
+std::array<double, 3> triple(const glm::dvec3& v) { return {v.x, v.y, v.z}; }
+
+std::vector<TextureReport> texture_reports(const scene::Scene& scene, const scene::PatchMesh& mesh) {
+  std::vector<TextureReport> out;
+  std::vector<int> report_of(scene.materials.size(), -1);
+  std::vector<glm::dvec3> weighted;
+  std::vector<double> area;
+  for (const scene::Patch& p : mesh.patches) {
+    if (!p.textured_reflectance) continue;
+    const scene::Material& m = scene.materials.at(static_cast<std::size_t>(p.material));
+    int& r = report_of[static_cast<std::size_t>(p.material)];
+    if (r < 0) {
+      const scene::Texture& t = scene.textures.at(static_cast<std::size_t>(m.texture));
+      r = static_cast<int>(out.size());
+      out.push_back({.material = m.name,
+                     .texture = t.path,
+                     .width = t.width,
+                     .height = t.height,
+                     .factor = triple(m.reflectance),
+                     .texel_mean = triple(t.mean())});
+      weighted.emplace_back(0.0);
+      area.push_back(0.0);
+    }
+    const auto i = static_cast<std::size_t>(r);
+    ++out[i].patches;
+    weighted[i] += p.area * *p.textured_reflectance;
+    area[i] += p.area;
+    if (glm::any(glm::greaterThanEqual(*p.textured_reflectance, glm::dvec3(scene.max_reflectance)))) ++out[i].patches_at_ceiling;
+  }
+  for (std::size_t i = 0; i < out.size(); ++i) out[i].mean_reflectance = triple(weighted[i] / area[i]);
+  return out;
 }
 
 }  // namespace
@@ -55,6 +90,7 @@ SceneReport scene_report(const std::filesystem::path& file, const LoadedScene& l
   for (int s : mesh.occluder_surfaces)
     r.surfaces_dropped.push_back(
         {scene.surfaces.at(static_cast<std::size_t>(s)).name, "neither reflects nor emits: blocks light only, not solved"});
+  r.textures = texture_reports(scene, mesh);
   r.patches_solved = mesh.patches.size();
   return r;
 }
@@ -83,6 +119,24 @@ void from_json(const nlohmann::json& j, SurfaceReport& r) {
             r.culled, "dropped", r.dropped);
 }
 
+void to_json(nlohmann::json& j, const TextureReport& r) {
+  j = {{"material", r.material},
+       {"texture", r.texture},
+       {"width", r.width},
+       {"height", r.height},
+       {"patches", r.patches},
+       {"factor", r.factor},
+       {"texel_mean", r.texel_mean},
+       {"mean_reflectance", r.mean_reflectance},
+       {"patches_at_ceiling", r.patches_at_ceiling}};
+}
+
+void from_json(const nlohmann::json& j, TextureReport& r) {
+  read_keys(j, "material", r.material, "texture", r.texture, "width", r.width, "height", r.height, "patches", r.patches, "factor",
+            r.factor, "texel_mean", r.texel_mean, "mean_reflectance", r.mean_reflectance, "patches_at_ceiling",
+            r.patches_at_ceiling);
+}
+
 void to_json(nlohmann::json& j, const SceneReport& r) {
   nlohmann::json dropped = nlohmann::json::array();
   for (const DroppedSurface& d : r.surfaces_dropped) dropped.push_back({{"surface", d.surface}, {"reason", d.reason}});
@@ -97,6 +151,7 @@ void to_json(nlohmann::json& j, const SceneReport& r) {
        {"warnings", r.warnings},
        {"reflectance_ceiling", r.reflectance_ceiling},
        {"surfaces_dropped", dropped},
+       {"textures", r.textures},
        {"patches_solved", r.patches_solved}};
   if (r.culled) j["culled"] = *r.culled;
 }
@@ -111,6 +166,8 @@ void from_json(const nlohmann::json& j, SceneReport& r) {
     DroppedSurface& dropped = r.surfaces_dropped.emplace_back();
     read_keys(d, "surface", dropped.surface, "reason", dropped.reason);
   }
+  r.textures.clear();
+  if (j.contains("textures")) r.textures = j["textures"].get<std::vector<TextureReport>>();
   r.culled.reset();
   if (j.contains("culled")) r.culled = j["culled"].get<CullReport>();
 }

@@ -3,6 +3,7 @@
 // form-factor stage adds what it culled.
 #pragma once
 
+#include <array>
 #include <cstddef>
 #include <filesystem>
 #include <optional>
@@ -40,6 +41,20 @@ struct DroppedSurface {
   std::string reason;
 };
 
+// A textured material (OBJ map_Kd, glTF baseColorTexture): report.json's scene "textures".
+struct TextureReport {
+  std::string material;
+  std::string texture;  // the file read, or "images[N]" for an embedded glTF image
+  int width = 0, height = 0;
+  std::size_t patches = 0;                   // its patches
+  std::array<double, 3> factor{};            // Kd or the base colour factor, after the ceiling
+  std::array<double, 3> texel_mean{};        // the whole texture's mean texel, linear
+  std::array<double, 3> mean_reflectance{};  // over its patches, by area: what the solve uses
+  std::size_t patches_at_ceiling = 0;        // patches whose factor × texels reached the ceiling in a channel
+};
+void to_json(nlohmann::json& j, const TextureReport& r);
+void from_json(const nlohmann::json& j, TextureReport& r);  // throws nlohmann::json::exception
+
 struct SceneReport {
   std::string file;
   double metres_per_unit = 1;
@@ -51,6 +66,7 @@ struct SceneReport {
   std::vector<std::string> warnings;
   double reflectance_ceiling = 0;  // scene::kReflectanceCeiling: reflectance above it was clamped (warnings say which)
   std::vector<DroppedSurface> surfaces_dropped;
+  std::vector<TextureReport> textures;  // the textured materials some patch uses
   std::size_t patches_solved = 0;
   std::optional<CullReport> culled;  // when this bake culled (not when it reused a solve)
 };

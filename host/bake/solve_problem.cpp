@@ -6,6 +6,7 @@
 namespace radbake::bake {
 
 glm::dvec3 patch_reflectance(const scene::Scene& scene, const scene::Patch& patch) {
+  if (patch.textured_reflectance) return *patch.textured_reflectance;
   return scene.materials.at(static_cast<std::size_t>(patch.material)).reflectance;
 }
 

@@ -25,7 +25,7 @@ RadiosityProblem solve_problem(const scene::Scene& scene, const scene::PatchMesh
 std::vector<glm::dvec3> patch_radiosity(const scene::Scene& scene, const scene::PatchMesh& mesh, const std::vector<int>& solved,
                                         int channels, const std::vector<double>& radiosity);
 
-// Per-patch material values as RGB, for tables.
+// Per-patch material values as RGB, for tables (a textured patch's reflectance is its own).
 glm::dvec3 patch_reflectance(const scene::Scene& scene, const scene::Patch& patch);
 glm::dvec3 patch_emission(const scene::Scene& scene, const scene::Patch& patch);
 

@@ -1,8 +1,10 @@
 # Scenes and meshing: OBJ/MTL (tinyobjloader) and glTF 2.0 (tinygltf) into a Scene, then patches.
-# Debian 12 ships CMake config files for all three dependencies.
+# Debian 12 ships CMake config files for these three dependencies, and a pkg-config file for stb.
 find_package(glm REQUIRED)             # glm::glm (libglm-dev)
 find_package(tinyobjloader REQUIRED)   # tinyobjloader::tinyobjloader_double (libtinyobjloader-dev)
-find_package(TinyGLTF REQUIRED)        # TinyGLTF::TinyGLTF (libtinygltf-dev; images decoded by libstb0)
+find_package(TinyGLTF REQUIRED)        # TinyGLTF::TinyGLTF (libtinygltf-dev; its own image decoding is off, see gltf_loader.cpp)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(RADBAKE_STB REQUIRED IMPORTED_TARGET stb)  # stb_image (libstb-dev): albedo textures of both formats
 
 add_library(radbake_scene STATIC
   diagnostic.cpp
@@ -20,6 +22,10 @@ add_library(radbake_scene STATIC
   obj_loader.cpp
   gltf_loader.cpp
   load_scene.cpp
+  texture.cpp
+  material_texture.cpp
+  texel_coverage.cpp
+  patch_albedo.cpp
   quad_grid.cpp
   triangle_refine.cpp
   surface_quads.cpp
@@ -28,6 +34,7 @@ add_library(radbake_scene STATIC
 add_library(radbake::scene ALIAS radbake_scene)
 radbake_host_include_root(radbake_scene scene)
 # Double precision coordinates: the measured Cornell box has 0.1 mm detail on a 559 mm box.
-target_link_libraries(radbake_scene PUBLIC glm::glm PRIVATE tinyobjloader::tinyobjloader_double TinyGLTF::TinyGLTF)
+target_link_libraries(radbake_scene PUBLIC glm::glm PRIVATE tinyobjloader::tinyobjloader_double TinyGLTF::TinyGLTF
+                      PkgConfig::RADBAKE_STB)
 radbake_warnings(radbake_scene)
 

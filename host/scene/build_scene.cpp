@@ -12,6 +12,7 @@
 #include "scene/material_policy.h"
 #include "scene/overlap.h"
 #include "scene/planar_faces.h"
+#include "scene/polygon.h"
 #include "scene/surface_grouping.h"
 #include "scene/units.h"
 #include "scene/weld.h"
@@ -90,6 +91,65 @@ void report_occluders(const Scene& scene, const std::vector<RawMaterial>& raw_ma
   }
 }
 
+// Texture coordinates this far out are no texture's (a coordinate of 10^6 repeats a texture a million times).
+constexpr double kLargestTextureCoordinate = 1e6;
+
+bool usable_uv(const std::vector<glm::dvec2>& uv) {
+  return std::all_of(uv.begin(), uv.end(), [](const glm::dvec2& q) {
+    return std::abs(q.x) <= kLargestTextureCoordinate && std::abs(q.y) <= kLargestTextureCoordinate;  // false for NaN
+  });
+}
+
+// The file's polygon as triangles with their texture coordinates, in its own mean plane.
+void add_texture_triangles(const RawScene& raw, const RawFace& face, std::vector<TextureTriangle>& out) {
+  std::vector<glm::dvec3> points;
+  for (int v : face.vertices) points.push_back(raw.positions[static_cast<std::size_t>(v)]);
+  const glm::dvec3 n = newell_normal(points);
+  std::vector<std::array<int, 3>> triangles;
+  if (points.size() > 3 && glm::length(n) > 0.0)
+    triangles = triangulate(PlaneFrame::from(points[0], n / glm::length(n)).project(points));
+  if (triangles.empty()) {  // a triangle, or a polygon ear clipping cannot cut: a fan
+    for (int k = 1; k + 1 < static_cast<int>(points.size()); ++k) triangles.push_back({0, k, k + 1});
+  }
+  for (const auto& t : triangles) {
+    TextureTriangle tt;
+    for (int k = 0; k < 3; ++k) {
+      const auto corner = static_cast<std::size_t>(t[static_cast<std::size_t>(k)]);
+      tt.position[static_cast<std::size_t>(k)] = points[corner];
+      tt.uv[static_cast<std::size_t>(k)] = face.texture_uv[corner];
+    }
+    out.push_back(tt);
+  }
+}
+
+// Each textured surface keeps its faces' triangles with their texture coordinates, for the mesher.
+// Faces of a textured material without coordinates read the factor alone, which is noted.
+void keep_texture_triangles(std::vector<Surface>& surfaces, const RawScene& raw, const std::vector<Material>& materials,
+                            Diagnostics& out) {
+  std::map<int, int> without;  // material → faces without usable texture coordinates
+  for (Surface& s : surfaces) {
+    if (materials[static_cast<std::size_t>(s.material)].texture < 0) continue;
+    int last = -1;  // the triangles of a split polygon share their origin: once each
+    for (const Face& f : s.faces) {
+      if (f.origin < 0 || f.origin == last) continue;
+      last = f.origin;
+      const RawFace& face = raw.faces[static_cast<std::size_t>(f.origin)];
+      if (face.texture_uv.size() != face.vertices.size() || !usable_uv(face.texture_uv)) {
+        ++without[s.material];
+        continue;
+      }
+      add_texture_triangles(raw, face, s.texture_triangles);
+    }
+  }
+  for (const auto& [m, count] : without) {
+    const RawMaterial& material = raw.materials[static_cast<std::size_t>(m)];
+    out.push_back({material.file, material.line, Action::noted,
+                   "material '" + material.material.name + "': " + std::to_string(count) +
+                       (count == 1 ? " face has" : " faces have") +
+                       " no usable texture coordinates (none, or beyond 10^6): the factor alone is their reflectance"});
+  }
+}
+
 }  // namespace
 
 Scene build_scene(RawScene raw, const LoadOptions& options, Diagnostics& out) {
@@ -118,7 +178,11 @@ Scene build_scene(RawScene raw, const LoadOptions& options, Diagnostics& out) {
   scene.surfaces = group_surfaces(faces, weld.positions, pairs, tolerance, materials, raw.source, out);
   if (scene.surfaces.empty()) throw SceneError(raw.source, 0, "no face with an area is left: nothing to solve");
   scene.positions = compact(scene.surfaces, weld.positions);
+  keep_texture_triangles(scene.surfaces, raw, materials, out);
   scene.materials = std::move(materials);
+  scene.textures = std::move(raw.textures);
+  scene.inputs = std::move(raw.inputs);
+  scene.max_reflectance = options.max_reflectance;
   scene.camera = raw.camera;
 
   report_occluders(scene, raw.materials, out);

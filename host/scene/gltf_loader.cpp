@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <cstring>
 #include <fstream>
+#include <map>
 #include <set>
 
 #include <glm/glm.hpp>
@@ -13,14 +14,30 @@
 #include <glm/gtc/type_ptr.hpp>
 #include <tiny_gltf.h>
 
+#include "scene/material_texture.h"
+
 namespace radbake::scene {
 
 namespace {
 
-// Textures play no part in a per-patch solve: accept every image without decoding it.
-bool skip_image(tinygltf::Image*, const int, std::string*, std::string*, int, int, const unsigned char*, int, void*) {
+// Images as their encoded bytes, by index: only base colour textures are decoded, afterwards, by
+// the same stb_image the OBJ textures use (scene/material_texture.h), and one that cannot be is a
+// warning, not a file tinygltf refuses. (tinygltf's own decoding would decode every image, normal
+// maps too, and fail the whole file on one bad image.)
+using EncodedImages = std::map<int, std::vector<std::uint8_t>>;
+bool keep_encoded_image(tinygltf::Image*, const int index, std::string*, std::string*, int, int, const unsigned char* bytes,
+                        int size, void* images) {
+  if (bytes != nullptr && size > 0) (*static_cast<EncodedImages*>(images))[index].assign(bytes, bytes + size);
   return true;
 }
+
+Wrap wrap_mode(int gl) {
+  if (gl == TINYGLTF_TEXTURE_WRAP_CLAMP_TO_EDGE) return Wrap::clamp;
+  if (gl == TINYGLTF_TEXTURE_WRAP_MIRRORED_REPEAT) return Wrap::mirror;
+  return Wrap::repeat;
+}
+
+bool is_data_uri(const std::string& uri) { return uri.rfind("data:", 0) == 0; }
 
 bool is_binary(const std::filesystem::path& path) {
   std::ifstream in(path, std::ios::binary);
@@ -47,6 +64,7 @@ struct Reader {
   Diagnostics& out;
   std::set<int> on_path;  // nodes on the current path: a cycle is malformed
   int cameras_met = 0;
+  std::vector<int> texture_set;  // [material] → the TEXCOORD_n its base colour texture reads; -1: none
 
   // Accessor `index`, which the file may not have.
   const tinygltf::Accessor& accessor_at(int index, const std::string& where) const {
@@ -100,6 +118,46 @@ struct Reader {
     return points;
   }
 
+  // TEXCOORD_n: float, or normalised unsigned byte or short (glTF 2.0, 3.7.2.1).
+  std::vector<glm::dvec2> texture_coordinates(int index, std::size_t vertex_count, const std::string& where) const {
+    const tinygltf::Accessor& accessor = accessor_at(index, where);
+    std::size_t size = 0;
+    double scale = 1.0;
+    switch (accessor.componentType) {
+      case TINYGLTF_COMPONENT_TYPE_FLOAT: size = 4; break;
+      case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: size = 1, scale = 255.0; break;
+      case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: size = 2, scale = 65535.0; break;
+      default: throw SceneError(file, 0, where + ": texture coordinates must be float, unsigned byte or unsigned short");
+    }
+    if (accessor.type != TINYGLTF_TYPE_VEC2) throw SceneError(file, 0, where + ": texture coordinates must be VEC2");
+    if (accessor.count != vertex_count)
+      throw SceneError(file, 0,
+                       where + ": " + std::to_string(accessor.count) + " texture coordinates for " +
+                           std::to_string(vertex_count) + " positions");
+    std::size_t stride = 0;
+    const unsigned char* data = element(accessor, 2 * size, where, &stride);
+    std::vector<glm::dvec2> uv(accessor.count);
+    for (std::size_t i = 0; i < accessor.count; ++i) {
+      for (std::size_t k = 0; k < 2; ++k) {
+        const unsigned char* at = data + i * stride + k * size;
+        double value = 0.0;
+        if (size == 4) {
+          float f;
+          std::memcpy(&f, at, 4);
+          value = f;
+        } else if (size == 2) {
+          std::uint16_t u16;
+          std::memcpy(&u16, at, 2);
+          value = u16 / scale;
+        } else {
+          value = *at / scale;
+        }
+        uv[i][static_cast<glm::length_t>(k)] = value;
+      }
+    }
+    return uv;
+  }
+
   std::vector<std::uint32_t> indices(int index, std::size_t vertex_count, const std::string& where) const {
     std::vector<std::uint32_t> out_indices;
     if (index < 0) {
@@ -149,6 +207,15 @@ struct Reader {
     }
     const std::vector<glm::dvec3> local = positions(position->second, where);
     const std::vector<std::uint32_t> idx = indices(p.indices, local.size(), where);
+    // The base colour texture's coordinates, when the primitive's material has one and the set.
+    std::vector<glm::dvec2> uv;
+    const int set = p.material >= 0 && p.material < static_cast<int>(texture_set.size())
+                        ? texture_set[static_cast<std::size_t>(p.material)]
+                        : -1;
+    if (set >= 0) {
+      const auto attribute = p.attributes.find("TEXCOORD_" + std::to_string(set));
+      if (attribute != p.attributes.end()) uv = texture_coordinates(attribute->second, local.size(), where);
+    }
 
     std::vector<std::array<std::uint32_t, 3>> triangles;
     if (mode == TINYGLTF_MODE_TRIANGLES) {
@@ -173,7 +240,13 @@ struct Reader {
       RawFace face;
       face.vertices = {base + static_cast<int>(triangles[t][0]), base + static_cast<int>(triangles[t][1]),
                        base + static_cast<int>(triangles[t][2])};
-      if (mirrored) std::swap(face.vertices[1], face.vertices[2]);
+      if (!uv.empty()) {
+        for (std::uint32_t v : triangles[t]) face.texture_uv.push_back(uv[v]);
+      }
+      if (mirrored) {
+        std::swap(face.vertices[1], face.vertices[2]);
+        if (!uv.empty()) std::swap(face.texture_uv[1], face.texture_uv[2]);
+      }
       face.material = p.material >= 0 && p.material < static_cast<int>(raw.materials.size()) ? p.material : -1;
       face.object = object;
       face.where = "triangle " + std::to_string(t) + " of " + where;
@@ -230,12 +303,53 @@ struct Reader {
   }
 };
 
+// The base colour texture's image (its bytes, embedded or from the file its URI names) and sampler.
+int base_colour_texture(const tinygltf::Model& model, const tinygltf::Material& gm, const EncodedImages& images,
+                        const std::filesystem::path& directory, const RawMaterial& material, RawScene& raw, Diagnostics& out) {
+  TextureSource source;
+  source.material = material.material.name;
+  source.file = material.file;
+  source.fallback = "the base colour factor " + rgb(material.material.reflectance);
+  const int t = gm.pbrMetallicRoughness.baseColorTexture.index;
+  if (t >= static_cast<int>(model.textures.size())) {
+    source.named = "textures[" + std::to_string(t) + "]";
+    source.missing = "the file has " + std::to_string(model.textures.size()) + " textures";
+    return load_material_texture(raw, source, out);
+  }
+  const tinygltf::Texture& texture = model.textures[static_cast<std::size_t>(t)];
+  if (texture.sampler >= 0 && texture.sampler < static_cast<int>(model.samplers.size())) {
+    const tinygltf::Sampler& sampler = model.samplers[static_cast<std::size_t>(texture.sampler)];
+    source.wrap_u = wrap_mode(sampler.wrapS);
+    source.wrap_v = wrap_mode(sampler.wrapT);
+  }
+  const int image = texture.source;
+  source.named = "images[" + std::to_string(image) + "]";
+  if (image < 0 || image >= static_cast<int>(model.images.size())) {
+    source.missing = "textures[" + std::to_string(t) + "] names no image the file has";
+    return load_material_texture(raw, source, out);
+  }
+  const tinygltf::Image& img = model.images[static_cast<std::size_t>(image)];
+  const auto bytes = images.find(image);
+  if (!img.uri.empty() && !is_data_uri(img.uri)) {
+    source.named = img.uri;
+    source.path = (directory / img.uri).string();  // read here again, so a missing file says so by name
+    return load_material_texture(raw, source, out);
+  }
+  if (bytes == images.end()) {
+    source.missing = "it has no image data";
+    return load_material_texture(raw, source, out);
+  }
+  source.bytes = &bytes->second;
+  return load_material_texture(raw, source, out);
+}
+
 }  // namespace
 
 RawScene load_gltf(const std::filesystem::path& path, Diagnostics& out) {
   const std::string file = path.string();
   tinygltf::TinyGLTF loader;
-  loader.SetImageLoader(skip_image, nullptr);
+  EncodedImages images;
+  loader.SetImageLoader(keep_encoded_image, &images);
   tinygltf::Model model;
   std::string error, warning;
   const bool ok = is_binary(path) ? loader.LoadBinaryFromFile(&model, &error, &warning, file)
@@ -246,6 +360,14 @@ RawScene load_gltf(const std::filesystem::path& path, Diagnostics& out) {
   RawScene raw;
   raw.source = file;
   raw.format_metres_per_unit = 1.0;  // glTF 2.0: "the units for all linear distances are meters"
+  const std::filesystem::path directory = path.parent_path();
+  raw.inputs.push_back({file, "the scene file"});
+  for (std::size_t b = 0; b < model.buffers.size(); ++b) {
+    const std::string& uri = model.buffers[b].uri;
+    if (!uri.empty() && !is_data_uri(uri))
+      raw.inputs.push_back({(directory / uri).string(), "buffers[" + std::to_string(b) + "]"});
+  }
+  std::vector<int> texture_set;
   for (std::size_t m = 0; m < model.materials.size(); ++m) {
     const tinygltf::Material& gm = model.materials[m];
     RawMaterial material;
@@ -261,16 +383,19 @@ RawScene load_gltf(const std::filesystem::path& path, Diagnostics& out) {
       strength = ext->second.Get("emissiveStrength").GetNumberAsDouble();
     }
     material.material.emission = emissive * strength;
-    if (gm.pbrMetallicRoughness.baseColorTexture.index >= 0 || gm.emissiveTexture.index >= 0) {
+    const tinygltf::TextureInfo& base_texture = gm.pbrMetallicRoughness.baseColorTexture;
+    material.material.texture = base_texture.index >= 0 ? base_colour_texture(model, gm, images, directory, material, raw, out)
+                                                        : -1;
+    texture_set.push_back(material.material.texture >= 0 ? base_texture.texCoord : -1);
+    if (gm.emissiveTexture.index >= 0) {
       out.push_back({file, 0, Action::noted,
-                     "material '" + material.material.name + "': textures ignored; the factors " +
-                         rgb(material.material.reflectance) + " and " + rgb(material.material.emission) +
-                         " are its reflectance and emission"});
+                     "material '" + material.material.name + "': emissive texture ignored; the factor " +
+                         rgb(material.material.emission) + " is its emission"});
     }
     raw.materials.push_back(std::move(material));
   }
 
-  Reader reader{file, model, raw, out, {}, 0};
+  Reader reader{file, model, raw, out, {}, 0, std::move(texture_set)};
   const int scene = model.defaultScene >= 0 ? model.defaultScene : (model.scenes.empty() ? -1 : 0);
   if (scene >= 0 && scene < static_cast<int>(model.scenes.size())) {
     for (int n : model.scenes[static_cast<std::size_t>(scene)].nodes) reader.node(n, glm::dmat4(1.0));

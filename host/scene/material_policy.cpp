@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <string>
 
 #include <glm/glm.hpp>
@@ -32,8 +33,11 @@ void apply_material_policy(std::vector<RawMaterial>& materials, const std::vecto
     if (!finite(mat.emission))
       throw SceneError(raw.file, raw.line, name + ": emission " + rgb(mat.emission) + " is not a number");
 
-    const glm::dvec3 clamped = glm::clamp(mat.reflectance, glm::dvec3(0.0), glm::dvec3(max_reflectance));
-    if (glm::any(glm::greaterThan(mat.reflectance, glm::dvec3(max_reflectance)))) {
+    // A textured material's factor multiplies its texels (exporters write Kd 1 1 1 beside a map_Kd):
+    // the ceiling applies to each patch's product instead (scene/mesher.h), not to the factor.
+    const double ceiling = mat.texture >= 0 ? std::numeric_limits<double>::infinity() : max_reflectance;
+    const glm::dvec3 clamped = glm::clamp(mat.reflectance, glm::dvec3(0.0), glm::dvec3(ceiling));
+    if (glm::any(glm::greaterThan(mat.reflectance, glm::dvec3(ceiling)))) {
       // ρ ≥ 1 reflects at least what arrives: a closed scene's system is singular, iteration diverges;
       // the ceiling below 1 bounds the shots to the tolerance (load_scene.h, kReflectanceCeiling).
       char limit[32];

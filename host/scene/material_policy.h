@@ -1,4 +1,5 @@
-// What a file's material values may become: reflectance in [0, max_reflectance], emission ≥ 0.
+// What a file's material values may become: reflectance in [0, max_reflectance] (a textured
+// material's factor only ≥ 0: the ceiling applies to factor × texels, per patch), emission ≥ 0.
 // Values that are not numbers are refused; out-of-range ones are clamped and reported, naming the
 // material and where it is defined. Internal to radbake_scene.
 #pragma once

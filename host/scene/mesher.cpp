@@ -7,6 +7,7 @@
 
 #include <glm/glm.hpp>
 
+#include "scene/patch_albedo.h"
 #include "scene/polygon.h"
 #include "scene/quad_grid.h"
 #include "scene/surface_quads.h"
@@ -87,6 +88,21 @@ int append_positions(PatchMesh& mesh, const std::vector<glm::dvec3>& positions, 
   return base;
 }
 
+// The patches of a textured surface, from `first` on: reflectance from the texels under each.
+void texture_patches(PatchMesh& mesh, std::size_t first, const Scene& scene, const Surface& surface, const Material& material) {
+  const Texture& texture = scene.textures.at(static_cast<std::size_t>(material.texture));
+  for (std::size_t i = first; i < mesh.patches.size(); ++i) {
+    Patch& patch = mesh.patches[i];
+    std::vector<glm::dvec3> points;
+    for (int k = 0; k < patch.vertex_count; ++k)
+      points.push_back(mesh.positions[static_cast<std::size_t>(patch.vertices[static_cast<std::size_t>(k)])]);
+    const glm::dvec3 albedo = patch_albedo(texture, surface.texture_triangles, points, patch.normal);
+    patch.textured_reflectance = glm::clamp(material.reflectance * albedo, glm::dvec3(0.0), glm::dvec3(scene.max_reflectance));
+    const glm::dvec3& r = *patch.textured_reflectance;
+    mesh.grey = mesh.grey && r.x == r.y && r.y == r.z;
+  }
+}
+
 }  // namespace
 
 double default_patch_size(const Scene& scene) { return scene.extent() / 16.0; }
@@ -126,6 +142,7 @@ PatchMesh mesh_scene(const Scene& scene, const MeshOptions& options) {
       continue;
     }
     mesh.grey = mesh.grey && material.grey();
+    const std::size_t first_patch = mesh.patches.size();
 
     if (const auto quads = surface_as_quads(surface, scene.positions)) {
       LocalVertices local;
@@ -144,6 +161,7 @@ PatchMesh mesh_scene(const Scene& scene, const MeshOptions& options) {
       const int base = append_positions(mesh, refined.positions, id);
       for (const auto& t : refined.triangles) add_patch(mesh, {t[0] + base, t[1] + base, t[2] + base}, id, surface.material);
     }
+    if (material.texture >= 0) texture_patches(mesh, first_patch, scene, surface, material);
   }
   return mesh;
 }

@@ -16,9 +16,12 @@
 //   between surfaces: radiosity is discontinuous at a crease or a change of material.
 // - Surfaces whose material neither reflects nor emits are not cut: their faces are handed on as
 //   occluders, for visibility only.
+// - A patch of a textured material gets its own reflectance: the material's times the mean of the
+//   texels it covers (scene/patch_albedo.h), clamped to the scene's reflectance ceiling.
 #pragma once
 
 #include <array>
+#include <optional>
 #include <vector>
 
 #include <glm/vec3.hpp>
@@ -45,6 +48,9 @@ struct Patch {
   double area = 0.0;                            // scene units²
   glm::dvec3 centroid{0.0};                     // the area centroid
   glm::dvec3 normal{0.0};                       // unit
+  // A textured material's patch: its own reflectance (the material's × its texels' mean, at most
+  // the ceiling). Empty: the material's.
+  std::optional<glm::dvec3> textured_reflectance;
 };
 
 // A face of an occluder surface, uncut.
@@ -60,7 +66,7 @@ struct PatchMesh {
   std::vector<Patch> patches;       // surface by surface, in Scene::surfaces order
   std::vector<int> occluder_surfaces;
   std::vector<OccluderFace> occluder_faces;
-  bool grey = true;  // every solved material has r = g = b (reflectance and emission): one channel
+  bool grey = true;  // every solved patch has r = g = b (reflectance and emission): one channel
 
   int channel_count() const { return grey ? 1 : 3; }
 };

@@ -1,5 +1,6 @@
 #include "scene/obj_loader.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <fstream>
 #include <map>
@@ -8,6 +9,7 @@
 
 #include <tiny_obj_loader.h>
 
+#include "scene/material_texture.h"
 #include "scene/obj_scan.h"
 
 namespace radbake::scene {
@@ -41,6 +43,40 @@ void report_unused_vertices(const std::string& file, const ObjScan& scan, Diagno
   }
 }
 
+// map_Kd, beside the MTL file that names it (exporters on Windows write backslashes).
+int diffuse_texture(const tinyobj::material_t& m, const RawMaterial& material, RawScene& raw, Diagnostics& out) {
+  if (m.diffuse_texname.empty()) return -1;
+  std::string named = m.diffuse_texname;
+  std::replace(named.begin(), named.end(), '\\', '/');
+  TextureSource source;
+  source.material = m.name;
+  source.file = material.file;
+  source.line = material.line;
+  source.named = m.diffuse_texname;
+  source.path = (std::filesystem::path(material.file).parent_path() / named).string();
+  source.fallback = "Kd " + rgb(m.diffuse);
+  // -clamp on: coordinates outside [0, 1] read the edge texels.
+  source.wrap_u = source.wrap_v = m.diffuse_texopt.clamp ? Wrap::clamp : Wrap::repeat;
+  return load_material_texture(raw, source, out);
+}
+
+// A face's texture coordinates: map_Kd's -s and -o applied, v turned to the top-left origin.
+std::vector<glm::dvec2> texture_uv(const tinyobj::attrib_t& attrib, const std::vector<tinyobj::index_t>& corners,
+                                   const tinyobj::material_t* m) {
+  std::vector<glm::dvec2> uv;
+  for (const tinyobj::index_t& c : corners) {
+    const auto t = static_cast<std::size_t>(c.texcoord_index);
+    if (c.texcoord_index < 0 || 2 * t + 1 >= attrib.texcoords.size()) return {};
+    glm::dvec2 q(attrib.texcoords[2 * t], attrib.texcoords[2 * t + 1]);
+    if (m != nullptr) {
+      q = q * glm::dvec2(m->diffuse_texopt.scale[0], m->diffuse_texopt.scale[1]) +
+          glm::dvec2(m->diffuse_texopt.origin_offset[0], m->diffuse_texopt.origin_offset[1]);
+    }
+    uv.emplace_back(q.x, 1.0 - q.y);
+  }
+  return uv;
+}
+
 }  // namespace
 
 RawScene load_obj(const std::filesystem::path& path, Diagnostics& out) {
@@ -52,6 +88,8 @@ RawScene load_obj(const std::filesystem::path& path, Diagnostics& out) {
   std::istringstream scan_text(text.str());
   const ObjScan scan = scan_obj(file, scan_text);
 
+  RawScene raw;
+  raw.inputs.push_back({file, "the scene file"});
   // Material libraries: tinyobjloader looks for them beside the OBJ; say which are missing.
   const std::filesystem::path directory = path.parent_path();
   std::map<std::string, std::pair<std::string, int>> definitions;  // name → (mtl file, newmtl line)
@@ -63,6 +101,7 @@ RawScene load_obj(const std::filesystem::path& path, Diagnostics& out) {
                      "material library '" + library.name + "' is not there (" + mtl.string() + "): its materials are missing"});
       continue;
     }
+    raw.inputs.push_back({mtl.string(), "material library"});
     for (const auto& [name, line] : scan_mtl_definitions(mtl_in)) definitions.emplace(name, std::make_pair(mtl.string(), line));
   }
 
@@ -72,7 +111,6 @@ RawScene load_obj(const std::filesystem::path& path, Diagnostics& out) {
   tinyobj::ObjReader reader;
   if (!reader.ParseFromFile(file, config)) throw SceneError(file, 0, reader.Error());
 
-  RawScene raw;
   raw.source = file;
   const tinyobj::attrib_t& attrib = reader.GetAttrib();
   for (std::size_t v = 0; v + 2 < attrib.vertices.size(); v += 3) {
@@ -97,6 +135,7 @@ RawScene load_obj(const std::filesystem::path& path, Diagnostics& out) {
     if (specular && material.material.reflectance == glm::dvec3(0.0)) {
       material.remark = "the file makes it specular, Ks " + rgb(m.specular) + ", which diffuse radiosity does not model";
     }
+    material.material.texture = diffuse_texture(m, material, raw, out);
     raw.materials.push_back(std::move(material));
     defined.insert(m.name);
   }
@@ -116,8 +155,14 @@ RawScene load_obj(const std::filesystem::path& path, Diagnostics& out) {
       RawFace face;
       const std::size_t count = shape.mesh.num_face_vertices[f];
       for (std::size_t k = 0; k < count; ++k) face.vertices.push_back(shape.mesh.indices[offset + k].vertex_index);
-      offset += count;
       face.material = shape.mesh.material_ids[f];
+      const auto& materials = reader.GetMaterials();
+      const bool known = face.material >= 0 && face.material < static_cast<int>(materials.size());
+      face.texture_uv = texture_uv(attrib,
+                                   {shape.mesh.indices.begin() + static_cast<std::ptrdiff_t>(offset),
+                                    shape.mesh.indices.begin() + static_cast<std::ptrdiff_t>(offset + count)},
+                                   known ? &materials[static_cast<std::size_t>(face.material)] : nullptr);
+      offset += count;
       face.object = shape.name;
       if (face_index < scan.face_vertices.size() && scan.face_vertices[face_index] == face.vertices) {
         face.line = scan.face_lines[face_index];

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 
 #include "scene/diagnostic.h"
@@ -28,6 +29,9 @@ struct RawFace {
   int line = 0;               // the OBJ `f` line; 0 for glTF
   std::string object;         // OBJ object/group, glTF node or mesh name
   std::string where;          // how messages name it ("the face at line 20", "triangle 3 of meshes[0]...")
+  // Per corner, the coordinates in its material's albedo texture (top-left origin, scene/texture.h);
+  // empty when the material has no texture or the face has none.
+  std::vector<glm::dvec2> texture_uv;
 };
 
 struct RawScene {
@@ -35,6 +39,8 @@ struct RawScene {
   std::vector<glm::dvec3> positions;  // all finite (the loaders refuse others)
   std::vector<RawMaterial> materials;
   std::vector<RawFace> faces;
+  std::vector<Texture> textures;  // RawMaterial::material.texture indexes these
+  std::vector<InputFile> inputs;
   std::optional<Camera> camera;
   std::optional<double> format_metres_per_unit;  // glTF: 1
 };

@@ -6,11 +6,15 @@
 // patch size or a tolerance given in scene units means what the user sees in the file.
 #pragma once
 
+#include <array>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
+
+#include "scene/texture.h"
 
 namespace radbake::scene {
 
@@ -21,6 +25,9 @@ struct Material {
   std::string name;
   glm::dvec3 reflectance{0.5};
   glm::dvec3 emission{0.0};
+  // Into Scene::textures, or -1: the reflectance is `reflectance` times the mean of the texels a
+  // patch covers (scene/patch_albedo.h), clamped to the ceiling again (Scene::max_reflectance).
+  int texture = -1;
 
   // Neither reflects nor emits: such a surface only blocks light; it is not solved.
   bool occluder_only() const;
@@ -32,6 +39,14 @@ struct Material {
 struct Face {
   std::vector<int> vertices;  // indices into Scene::positions, at least 3, simple (no self-crossing)
   int source_line = 0;        // the OBJ `f` statement; 0 where the format has no line
+  int origin = -1;            // the file's face it came from (in file order); -1 when built by hand
+};
+
+// A triangle of a textured face as the file gives it: its corners (scene units) and their
+// coordinates in the material's texture (origin at the image's top-left, scene/texture.h).
+struct TextureTriangle {
+  std::array<glm::dvec3, 3> position{};
+  std::array<glm::dvec2, 3> uv{};
 };
 
 // A connected set of faces (sharing edges) with one material, facing one way in one plane.
@@ -44,6 +59,8 @@ struct Surface {
   glm::dvec3 normal{0.0};  // unit, area-weighted over the faces
   double area = 0.0;       // scene units²
   bool planar = true;
+  // Its faces' triangles with texture coordinates, when its material has a texture (else empty).
+  std::vector<TextureTriangle> texture_triangles;
 };
 
 // A pinhole camera (glTF's perspective camera; OBJ has none).
@@ -68,12 +85,21 @@ struct Bounds {
   glm::dvec3 max{0.0};
 };
 
+// A file the scene was read from: the bake refuses to replace a folder that holds one.
+struct InputFile {
+  std::string path;  // as opened (relative to the working folder when the scene's path is)
+  std::string role;  // "the scene file", "material library", "texture of material 'rug'", "buffers[0]"
+};
+
 struct Scene {
   std::string source;                 // the path as given to load_scene
   std::vector<glm::dvec3> positions;  // scene units, shared by faces within a surface
   std::vector<Material> materials;
   std::vector<Surface> surfaces;
+  std::vector<Texture> textures;  // Material::texture indexes these
+  std::vector<InputFile> inputs;  // every file read: the scene file first, then what it refers to
   std::optional<Camera> camera;
+  double max_reflectance = 0.98;  // the ceiling the loader clamped to (LoadOptions::max_reflectance)
   double metres_per_unit = 1.0;
   UnitsSource units_source = UnitsSource::guessed;
 

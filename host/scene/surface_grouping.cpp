@@ -145,7 +145,7 @@ std::vector<Surface> group_surfaces(std::vector<PlanarFace>& faces, const std::v
       weighted += face.area * face.normal;
       surface.area += face.area;
       surface.planar = surface.planar && !face.split;
-      surface.faces.push_back({face.vertices, face.line});
+      surface.faces.push_back({face.vertices, face.line, face.origin});
     }
     surface.normal = weighted / glm::length(weighted);  // exact for axis-aligned surfaces, unlike glm::normalize
     surfaces.push_back(std::move(surface));

@@ -1,6 +1,6 @@
 # The bake end to end (host/bake): its own binary, since each test runs the emulator board.
 # One QEMU at a time (tests/qemu): one of these tests runs the Cortex-M3 image.
-radbake_test_binary(bake SOURCES baker_test.cpp form_factor_stage_test.cpp bake_report_test.cpp white_walls_test.cpp surfaces_test.cpp
+radbake_test_binary(bake SOURCES baker_test.cpp form_factor_stage_test.cpp bake_report_test.cpp white_walls_test.cpp surfaces_test.cpp textures_test.cpp
                     capacity_check_test.cpp LINKS radbake_bake radbake_scene_test_support
                     PROPERTIES RESOURCE_LOCK qemu)
 
