@@ -2,7 +2,8 @@
 // the keys of what it was given and the state the folder's last bake left.
 //   - geometry key (the form-factor cache key: patches, occluders, method and its parameters)
 //     changed → everything runs;
-//   - solve key (the geometry key, materials, bits, tolerance, shot limit, target) changed →
+//   - solve key (the geometry key, every patch's reflectance and emission — a texture's texels set a
+//     textured patch's —, bits, tolerance, shot limit, target) changed →
 //     quantise, solve and display run, the form factors come from the cache;
 //   - neither → only the display runs, from the radiosity the folder kept.
 // A new stage whose output depends on more inputs adds them to the key of the stages it feeds.

@@ -1,10 +1,17 @@
 // Loading a scene file: Wavefront OBJ (+ MTL) and glTF 2.0 (.gltf, .glb).
 //
 // One entry, load_scene(path, options). What each format's values mean:
-// - OBJ: Kd is the reflectance, Ke the emission (tinyobjloader reads both). No units, no camera.
-// - glTF: baseColorFactor (RGB) is the reflectance, emissiveFactor × KHR_materials_emissive_strength
-//   the emission; textures are ignored (noted); metres by the specification; the first camera
-//   node met in the scene becomes the camera.
+// - OBJ: Kd is the reflectance, Ke the emission (tinyobjloader reads both); map_Kd (beside its
+//   MTL, with its -clamp, -s and -o) multiplies Kd by the texels under each patch. No units, no camera.
+// - glTF: baseColorFactor (RGB) is the reflectance, times baseColorTexture's texels (on its texCoord
+//   set, with its sampler's wrap modes) under each patch; emissiveFactor ×
+//   KHR_materials_emissive_strength the emission (an emissive texture is ignored, noted); metres by
+//   the specification; the first camera node met in the scene becomes the camera.
+// - Textures (scene/texture.h, scene/patch_albedo.h): decoded by stb_image, sRGB to linear; a
+//   patch's reflectance is the factor times the exact mean of the texels it covers, then the
+//   reflectance ceiling. A missing or undecodable texture is warned (file, material, texture path,
+//   fallback) and the factor alone is used; faces of a textured material without texture
+//   coordinates read the factor alone (noted).
 //
 // What real files get (each one reported as a Diagnostic, see scene/diagnostic.h):
 // - Refused (SceneError "file:line: reason"): a face with fewer than 3 vertices; a vertex index out
@@ -13,7 +20,8 @@
 //   crosses itself; a material value that is not a number; a scene with no face, none with an
 //   area, or nothing but occluders.
 // - Fixed: a reflectance channel above max_reflectance (kReflectanceCeiling) is clamped to it, naming
-//   the material — ρ = 1 makes a closed scene's system singular and an iterative solve diverge;
+//   the material (a textured material's factor is not: each patch's factor × texels is, and the
+//   bake's report counts those patches) — ρ = 1 makes a closed scene's system singular and an iterative solve diverge;
 //   negative values are clamped to 0. A non-planar polygon (a vertex farther than the tolerance from
 //   its mean plane) is split into triangles, a quad along the diagonal whose triangles fold least
 //   (ties to the shorter diagonal), and the deviation is reported; its triangles stay one surface.
@@ -34,7 +42,7 @@
 //   (a 0.1 m to 100 m scene), smaller ones as metres; --units (metres_per_unit) overrides and glTF
 //   is metres. Coordinates are never rescaled: patch sizes and tolerances stay in scene units.
 //   Also noted: OBJ lines and points and glTF point or line primitives (ignored: no area), glTF
-//   textures (ignored: the factors are used), tinygltf's own warnings.
+//   emissive textures (ignored: the factor is used), tinygltf's own warnings.
 #pragma once
 
 #include <filesystem>

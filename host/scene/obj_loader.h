@@ -1,5 +1,6 @@
 // Wavefront OBJ + MTL through tinyobjloader (double precision), checked line by line by
-// scene/obj_scan.h. Kd is the reflectance, Ke the emission. Internal to radbake_scene.
+// scene/obj_scan.h. Kd is the reflectance (times map_Kd's texels: scene/material_texture.h), Ke the
+// emission. Internal to radbake_scene.
 #pragma once
 
 #include <filesystem>

@@ -37,6 +37,9 @@ TexelIntegral integrate_texels(const Texture& texture, const std::vector<glm::dv
     lo = glm::min(lo, p.back());
     hi = glm::max(hi, p.back());
   }
+  // Texel indices must stay integers a double holds exactly (the scene keeps |uv| ≤ 10^6).
+  if (!(glm::all(glm::lessThan(glm::abs(lo), glm::dvec2(0x1p52))) && glm::all(glm::lessThan(glm::abs(hi), glm::dvec2(0x1p52)))))
+    return r;
   const double texel_area = 1.0 / (static_cast<double>(texture.width) * texture.height);
   r.area = std::abs(signed_area(p)) * texel_area;
   if (!(r.area > 0.0)) return r;
@@ -56,11 +59,23 @@ TexelIntegral integrate_texels(const Texture& texture, const std::vector<glm::dv
     }
     const long long first = std::max(0LL, static_cast<long long>(std::floor((row_lo - x0) / k)));
     const long long last = std::min(columns - 1, static_cast<long long>(std::floor((row_hi - x0) / k)));
+    // Cells wholly inside need no clip: the polygon's left edge x(y) is convex and its right edge
+    // concave, so over the strip the section [left, right] is narrowest at the strip's top or
+    // bottom line, where the clip left vertices exactly on the line.
+    double top_lo = INFINITY, top_hi = -INFINITY, bottom_lo = INFINITY, bottom_hi = -INFINITY;
+    for (const glm::dvec2& q : row) {
+      if (q.y == ya) top_lo = std::min(top_lo, q.x), top_hi = std::max(top_hi, q.x);
+      if (q.y == ya + k) bottom_lo = std::min(bottom_lo, q.x), bottom_hi = std::max(bottom_hi, q.x);
+    }
+    const double inner_lo = std::max(top_lo, bottom_lo), inner_hi = std::min(top_hi, bottom_hi);
     for (long long i = first; i <= last; ++i) {
       const double xa = x0 + static_cast<double>(i) * k;
-      const std::vector<glm::dvec2> cell = clip_axis(clip_axis(row, 0, xa, true), 0, xa + k, false);
-      if (cell.size() < 3) continue;
-      const double area = std::abs(signed_area(cell));
+      double area = k * k;
+      if (!(xa >= inner_lo && xa + k <= inner_hi)) {
+        const std::vector<glm::dvec2> cell = clip_axis(clip_axis(row, 0, xa, true), 0, xa + k, false);
+        if (cell.size() < 3) continue;
+        area = std::abs(signed_area(cell));
+      }
       // The texel under the cell's centre: the cell itself when k = 1.
       const auto tx = static_cast<long long>(std::floor(xa + 0.5 * k)), ty = static_cast<long long>(std::floor(ya + 0.5 * k));
       r.sum += texture.texel(tx, ty) * (area * texel_area);

@@ -26,7 +26,8 @@ struct TexelIntegral {
   double area = 0.0;    // the polygon's area in UV units²
 };
 
-// `uv`: a convex polygon in texture coordinates (either winding).
+// `uv`: a convex polygon in texture coordinates (either winding). A polygon reaching past 2^52
+// texels (or not finite) integrates to nothing (area 0).
 TexelIntegral integrate_texels(const Texture& texture, const std::vector<glm::dvec2>& uv);
 
 // Sutherland–Hodgman against one axis-aligned half-plane: keeps the part with p[axis] ≥ bound

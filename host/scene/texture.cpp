@@ -60,6 +60,13 @@ std::optional<Texture> decode_texture(const std::uint8_t* bytes, std::size_t siz
     return std::nullopt;
   }
   int width = 0, height = 0, channels = 0;
+  // Its size first: a few bytes of header can claim gigabytes of texels.
+  if (stbi_info_from_memory(bytes, static_cast<int>(size), &width, &height, &channels) != 0 &&
+      static_cast<double>(width) * height > kMaxTexels) {
+    *error = std::to_string(width) + " x " + std::to_string(height) + " texels is more than the " +
+             std::to_string(static_cast<long long>(kMaxTexels)) + " read";
+    return std::nullopt;
+  }
   stbi_uc* pixels = stbi_load_from_memory(bytes, static_cast<int>(size), &width, &height, &channels, 3);
   if (pixels == nullptr) {
     const char* reason = stbi_failure_reason();

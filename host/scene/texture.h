@@ -35,6 +35,10 @@ struct Texture {
 // The sRGB transfer function (IEC 61966-2-1) of an 8-bit value: linear in [0, 1].
 double srgb_to_linear(std::uint8_t value);
 
+// The largest texture decoded (8192 × 8192 texels: 192 MiB of 8-bit RGB); a larger one is a texture
+// that cannot be read.
+inline constexpr double kMaxTexels = 67108864.0;
+
 // Decodes an encoded image (PNG, JPEG, BMP, TGA, ... as stb_image reads them). Returns nothing and
 // sets *error to stb_image's reason when it cannot.
 std::optional<Texture> decode_texture(const std::uint8_t* bytes, std::size_t size, std::string* error);

@@ -5,6 +5,8 @@
 // values are asserted to rounding). A missing or undecodable texture warns and falls back.
 #include <algorithm>
 #include <cmath>
+#include <fstream>
+#include <iterator>
 
 #include <glm/glm.hpp>
 #include <gtest/gtest.h>
@@ -60,6 +62,22 @@ TEST(Texture, DecodesSrgbByTheStandard) {
     EXPECT_DOUBLE_EQ(srgb_to_linear(static_cast<std::uint8_t>(v)), testing::srgb_decoded(static_cast<std::uint8_t>(v))) << v;
   EXPECT_EQ(srgb_to_linear(255), 1.0);
   EXPECT_NEAR(srgb_to_linear(128), 0.2158605, 1e-7);  // the published value for 128
+}
+
+// A header that claims more texels than are decoded is refused before any are allocated.
+TEST(Texture, RefusesAHeaderClaimingTooManyTexels) {
+  const auto dir = fresh_temp_dir();
+  testing::write_halves_png(dir / "small.png", 2, 1, kRed, kBlue);
+  std::ifstream in(dir / "small.png", std::ios::binary);
+  std::vector<std::uint8_t> png((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  ASSERT_GT(png.size(), 24u);
+  const std::uint8_t claim[8] = {0, 0, 0x27, 0x10, 0, 0, 0x27, 0x10};  // IHDR: 10,000 × 10,000
+  std::copy(claim, claim + 8, png.begin() + 16);
+  std::string error;
+  EXPECT_FALSE(decode_texture(png.data(), png.size(), &error));
+  EXPECT_EQ(error, "10000 x 10000 texels is more than the 67108864 read");
+  std::string fine;
+  EXPECT_TRUE(read_texture_file((dir / "small.png").string(), &fine)) << fine;
 }
 
 TEST(TexelCoverage, IsExactOverCellsAndPartCells) {
