@@ -151,8 +151,8 @@ void to_json(nlohmann::json& j, const SceneReport& r) {
        {"warnings", r.warnings},
        {"reflectance_ceiling", r.reflectance_ceiling},
        {"surfaces_dropped", dropped},
-       {"textures", r.textures},
        {"patches_solved", r.patches_solved}};
+  if (!r.textures.empty()) j["textures"] = r.textures;  // only a scene with textures has the key
   if (r.culled) j["culled"] = *r.culled;
 }
 

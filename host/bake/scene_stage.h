@@ -66,7 +66,7 @@ struct SceneReport {
   std::vector<std::string> warnings;
   double reflectance_ceiling = 0;  // scene::kReflectanceCeiling: reflectance above it was clamped (warnings say which)
   std::vector<DroppedSurface> surfaces_dropped;
-  std::vector<TextureReport> textures;  // the textured materials some patch uses
+  std::vector<TextureReport> textures;  // the textured materials some patch uses (no key in JSON when none)
   std::size_t patches_solved = 0;
   std::optional<CullReport> culled;  // when this bake culled (not when it reused a solve)
 };

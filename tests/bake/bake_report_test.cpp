@@ -18,6 +18,9 @@ const char* const kFullReport = R"({
     "warnings": ["room.obj:4: a warning"], "reflectance_ceiling": 0.98,
     "surfaces_dropped": [{"surface": "glass", "reason": "neither reflects nor emits: blocks light only, not solved"}],
     "patches_solved": 526,
+    "textures": [{"material": "rug", "texture": "rug.png", "width": 64, "height": 32, "patches": 16,
+                  "factor": [1.0, 0.9, 0.8], "texel_mean": [0.5, 0.25, 0.125], "mean_reflectance": [0.5, 0.225, 0.1],
+                  "patches_at_ceiling": 1}],
     "culled": {"patches": 8, "area": 0.25, "reason": "see no other patch: nothing can light them and nothing sees them",
                "by_surface": [{"surface": "floor", "index": 2, "patches": 8, "area": 0.25}], "column_flux": 0.0625}
   },
@@ -65,6 +68,8 @@ TEST(BakeReport, ReadsBackEverySectionItWrites) {
   EXPECT_EQ(read.scene.patches, 534u);
   ASSERT_TRUE(read.scene.culled.has_value());
   EXPECT_EQ(read.scene.culled->by_surface.at(0).surface, 2);
+  ASSERT_EQ(read.scene.textures.size(), 1u);
+  EXPECT_EQ(read.scene.textures[0].mean_reflectance[1], 0.225);
   EXPECT_EQ(read.solve.shots, 412u);
   EXPECT_EQ(read.solve.stop, "converged");
   EXPECT_EQ(read.link.bytes_sent, 5000u);
@@ -77,10 +82,12 @@ TEST(BakeReport, ReadsBackEverySectionItWrites) {
 TEST(BakeReport, TheOptionalPartsStayAbsent) {
   nlohmann::json r = full_report();
   r["scene"].erase("culled");
+  r["scene"].erase("textures");
   r["solve"].erase("instructions");
   const BakeReport read = BakeReport::from_json(r);
   EXPECT_EQ(read.to_json(), r);
   EXPECT_FALSE(read.scene.culled.has_value());
+  EXPECT_TRUE(read.scene.textures.empty());
   EXPECT_FALSE(read.solve.instructions.has_value());
 }
 

@@ -133,8 +133,8 @@ TEST(BakeTextures, AMissingTextureIsASceneWarningAndTheBakeGoesOn) {
                        "read: no such file (" + (dir / "room" / "missing.png").string() +
                        "); its reflectance falls back to Kd 0.9 0.8 0.7")
       << scene.at("warnings").dump(2);
-  EXPECT_TRUE(scene.at("textures").empty());
-  EXPECT_EQ(r.report.scene.channels, 3);  // Kd 0.9 0.8 0.7 is not grey
+  EXPECT_FALSE(scene.contains("textures"));  // nothing was textured
+  EXPECT_EQ(r.report.scene.channels, 3);     // Kd 0.9 0.8 0.7 is not grey
 }
 
 // --out inside the scene's folder, holding none of its files: baked (and baked again).
