@@ -6,6 +6,7 @@
 #include <cstring>
 #include <fstream>
 #include <map>
+#include <optional>
 #include <set>
 
 #include <glm/glm.hpp>
@@ -25,10 +26,24 @@ namespace {
 // warning, not a file tinygltf refuses. (tinygltf's own decoding would decode every image, normal
 // maps too, and fail the whole file on one bad image.)
 using EncodedImages = std::map<int, std::vector<std::uint8_t>>;
-bool keep_encoded_image(tinygltf::Image*, const int index, std::string*, std::string*, int, int, const unsigned char* bytes,
+// An image in a buffer view is not copied here: tinygltf hands its bytes unchecked against the
+// buffer's size, so base_colour_texture reads them itself, checked.
+bool keep_encoded_image(tinygltf::Image* image, const int index, std::string*, std::string*, int, int, const unsigned char* bytes,
                         int size, void* images) {
-  if (bytes != nullptr && size > 0) (*static_cast<EncodedImages*>(images))[index].assign(bytes, bytes + size);
+  if (image->bufferView < 0 && bytes != nullptr && size > 0)
+    (*static_cast<EncodedImages*>(images))[index].assign(bytes, bytes + size);
   return true;
+}
+
+// The bytes of buffer view `v`, when the view lies inside its buffer.
+std::optional<std::vector<std::uint8_t>> view_bytes(const tinygltf::Model& model, int v) {
+  if (v < 0 || v >= static_cast<int>(model.bufferViews.size())) return std::nullopt;
+  const tinygltf::BufferView& view = model.bufferViews[static_cast<std::size_t>(v)];
+  if (view.buffer < 0 || view.buffer >= static_cast<int>(model.buffers.size())) return std::nullopt;
+  const std::vector<unsigned char>& data = model.buffers[static_cast<std::size_t>(view.buffer)].data;
+  if (view.byteOffset > data.size() || view.byteLength > data.size() - view.byteOffset) return std::nullopt;
+  const auto first = data.begin() + static_cast<std::ptrdiff_t>(view.byteOffset);
+  return std::vector<std::uint8_t>(first, first + static_cast<std::ptrdiff_t>(view.byteLength));
 }
 
 Wrap wrap_mode(int gl) {
@@ -304,7 +319,7 @@ struct Reader {
 };
 
 // The base colour texture's image (its bytes, embedded or from the file its URI names) and sampler.
-int base_colour_texture(const tinygltf::Model& model, const tinygltf::Material& gm, const EncodedImages& images,
+int base_colour_texture(const tinygltf::Model& model, const tinygltf::Material& gm, EncodedImages& images,
                         const std::filesystem::path& directory, const RawMaterial& material, RawScene& raw, Diagnostics& out) {
   TextureSource source;
   source.material = material.material.name;
@@ -329,6 +344,14 @@ int base_colour_texture(const tinygltf::Model& model, const tinygltf::Material& 
     return load_material_texture(raw, source, out);
   }
   const tinygltf::Image& img = model.images[static_cast<std::size_t>(image)];
+  if (img.bufferView >= 0) {
+    std::optional<std::vector<std::uint8_t>> in_view = view_bytes(model, img.bufferView);
+    if (!in_view) {
+      source.missing = "its buffer view " + std::to_string(img.bufferView) + " does not lie inside a buffer of the file";
+      return load_material_texture(raw, source, out);
+    }
+    images[image] = std::move(*in_view);
+  }
   const auto bytes = images.find(image);
   if (!img.uri.empty() && !is_data_uri(img.uri)) {
     source.named = img.uri;

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstring>
 #include <fstream>
+#include <iterator>
 #include <stdexcept>
 
 #include <stb_image_write.h>
@@ -65,11 +66,21 @@ std::filesystem::path write_floor_gltf(const std::filesystem::path& dir, const F
   for (std::size_t k = 0; k < kCorners.size(); ++k) data.insert(data.end(), {0.0F, 0.5F});  // TEXCOORD_0: red
   for (const auto& c : kCorners) data.insert(data.end(), {static_cast<float>(u_of(c[0], m)), static_cast<float>(c[1] / 4)});
   const std::uint16_t indices[6] = {0, 1, 2, 0, 2, 3};
+  std::string image_bytes;
+  if (m.embed) {
+    std::ifstream png(dir / m.texture, std::ios::binary);
+    image_bytes.assign(std::istreambuf_iterator<char>(png), std::istreambuf_iterator<char>());
+  }
   std::ofstream bin(dir / "floor.bin", std::ios::binary);
   bin.write(reinterpret_cast<const char*>(data.data()), static_cast<std::streamsize>(data.size() * sizeof(float)));
   bin.write(reinterpret_cast<const char*>(indices), sizeof indices);
+  bin.write(image_bytes.data(), static_cast<std::streamsize>(image_bytes.size()));
   bin.close();
-  // 48 bytes of positions, 32 of each coordinate set, 12 of indices.
+  const std::string image = m.embed ? R"({"bufferView": 2, "mimeType": "image/png"})" : R"({"uri": ")" + m.texture + R"("})";
+  const std::string image_view = m.embed ? R"(, {"buffer": 0, "byteOffset": 124, "byteLength": )" +
+                                               std::to_string(image_bytes.size()) + "}"
+                                         : "";
+  // 48 bytes of positions, 32 of each coordinate set, 12 of indices, then the image when embedded.
   const std::string gltf = R"({
   "asset": {"version": "2.0"},
   "scene": 0, "scenes": [{"nodes": [0]}],
@@ -80,10 +91,11 @@ std::filesystem::path write_floor_gltf(const std::filesystem::path& dir, const F
                            R"(, 1], "baseColorTexture": {"index": 0, "texCoord": 1}}}],
   "textures": [{"source": 0, "sampler": 0}],
   "samplers": [{"wrapS": 10497, "wrapT": 10497}],
-  "images": [{"uri": ")" + m.texture +
-                           R"("}],
-  "buffers": [{"uri": "floor.bin", "byteLength": 124}],
-  "bufferViews": [{"buffer": 0, "byteOffset": 0, "byteLength": 112}, {"buffer": 0, "byteOffset": 112, "byteLength": 12}],
+  "images": [)" + image + R"(],
+  "buffers": [{"uri": "floor.bin", "byteLength": )" +
+                           std::to_string(124 + image_bytes.size()) + R"(}],
+  "bufferViews": [{"buffer": 0, "byteOffset": 0, "byteLength": 112}, {"buffer": 0, "byteOffset": 112, "byteLength": 12})" +
+                           image_view + R"(],
   "accessors": [
     {"bufferView": 0, "byteOffset": 0, "componentType": 5126, "count": 4, "type": "VEC3", "min": [0, 0, 0], "max": [4, 0, 4]},
     {"bufferView": 0, "byteOffset": 48, "componentType": 5126, "count": 4, "type": "VEC2"},

@@ -31,6 +31,7 @@ struct FloorMapping {
   double u_span = 4.0;
   glm::dvec3 factor{0.9, 0.8, 0.7};   // Kd, or the base colour factor
   std::string texture = "floor.png";  // as the material names it
+  bool embed = false;                 // glTF: the image's bytes (dir/texture) in the .bin, by a buffer view
 };
 
 // dir/floor.obj and dir/floor.mtl (material 'rug', map_Kd `texture`); `extra` is appended to the OBJ

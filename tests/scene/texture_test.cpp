@@ -163,6 +163,20 @@ TEST(Textures, AGltfFloorReadsItsBaseColorTextureOnItsCoordinateSet) {
                                               "texture of material 'rug': " + (dir / "floor.png").string()}));
 }
 
+// The image embedded in the .bin through a buffer view (as a .glb holds it) reads the same.
+TEST(Textures, AGltfImageInABufferViewReadsTheSame) {
+  const auto dir = fresh_temp_dir();
+  testing::write_halves_png(dir / "floor.png", 4, 2, kRed, kBlue);
+  testing::FloorMapping embedded = kMapping;
+  embedded.embed = true;
+  const std::filesystem::path file = testing::write_floor_gltf(dir, embedded);
+  std::filesystem::remove(dir / "floor.png");  // only the copy in the buffer is left
+  const LoadResult loaded = load_scene(file);
+  ASSERT_EQ(loaded.scene.textures.size(), 1u) << listing(loaded.warnings);
+  EXPECT_EQ(loaded.scene.textures[0].path, "images[0]");
+  expect_floor_patches(loaded, {0.9, 0.8, 0.7});
+}
+
 // A factor × texel above the ceiling is clamped to it, per channel, and only the product: Kd 1 1 1
 // beside a map_Kd (as exporters write it) is not clamped first.
 TEST(Textures, TheReflectanceCeilingAppliesAfterTexturing) {
