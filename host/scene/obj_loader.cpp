@@ -1,5 +1,6 @@
 #include "scene/obj_loader.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <fstream>
 #include <map>
@@ -8,6 +9,7 @@
 
 #include <tiny_obj_loader.h>
 
+#include "scene/material_texture.h"
 #include "scene/obj_scan.h"
 
 namespace radbake::scene {
@@ -42,17 +44,11 @@ void report_unused_vertices(const std::string& file, const ObjScan& scan, Diagno
 }
 
 // OBJ has one UV set, `vt`: the lightmap layout when the user says so (--uv scene). A face whose
-// corners all have one becomes a fan of UV triangles; v flipped, since OBJ's v runs up the image.
-void add_lightmap_uvs(RawScene& raw, const tinyobj::attrib_t& attrib, const std::vector<tinyobj::index_t>& indices,
-                      std::size_t first, const RawFace& face) {
+// corners all have one becomes a fan of UV triangles; `uv` is texture_uv's without a material (v
+// flipped, since OBJ's v runs up the image).
+void add_lightmap_uvs(RawScene& raw, const std::vector<glm::dvec2>& uv, const RawFace& face) {
   const std::size_t count = face.vertices.size();
-  std::vector<glm::dvec2> uv;
-  for (std::size_t k = 0; k < count; ++k) {
-    const int t = indices[first + k].texcoord_index;
-    if (t < 0 || 2 * static_cast<std::size_t>(t) + 1 >= attrib.texcoords.size()) return;
-    uv.emplace_back(attrib.texcoords[2 * static_cast<std::size_t>(t)],
-                    1.0 - attrib.texcoords[2 * static_cast<std::size_t>(t) + 1]);
-  }
+  if (uv.size() != count) return;
   raw.lightmap_uv_attribute = "vt";
   for (std::size_t k = 1; k + 1 < count; ++k) {
     LightmapUvTriangle triangle;
@@ -66,6 +62,40 @@ void add_lightmap_uvs(RawScene& raw, const tinyobj::attrib_t& attrib, const std:
   }
 }
 
+// map_Kd, beside the MTL file that names it (exporters on Windows write backslashes).
+int diffuse_texture(const tinyobj::material_t& m, const RawMaterial& material, RawScene& raw, Diagnostics& out) {
+  if (m.diffuse_texname.empty()) return -1;
+  std::string named = m.diffuse_texname;
+  std::replace(named.begin(), named.end(), '\\', '/');
+  TextureSource source;
+  source.material = m.name;
+  source.file = material.file;
+  source.line = material.line;
+  source.named = m.diffuse_texname;
+  source.path = (std::filesystem::path(material.file).parent_path() / named).string();
+  source.fallback = "Kd " + rgb(m.diffuse);
+  // -clamp on: coordinates outside [0, 1] read the edge texels.
+  source.wrap_u = source.wrap_v = m.diffuse_texopt.clamp ? Wrap::clamp : Wrap::repeat;
+  return load_material_texture(raw, source, out);
+}
+
+// A face's texture coordinates: map_Kd's -s and -o applied, v turned to the top-left origin.
+std::vector<glm::dvec2> texture_uv(const tinyobj::attrib_t& attrib, const std::vector<tinyobj::index_t>& corners,
+                                   const tinyobj::material_t* m) {
+  std::vector<glm::dvec2> uv;
+  for (const tinyobj::index_t& c : corners) {
+    const auto t = static_cast<std::size_t>(c.texcoord_index);
+    if (c.texcoord_index < 0 || 2 * t + 1 >= attrib.texcoords.size()) return {};
+    glm::dvec2 q(attrib.texcoords[2 * t], attrib.texcoords[2 * t + 1]);
+    if (m != nullptr) {
+      q = q * glm::dvec2(m->diffuse_texopt.scale[0], m->diffuse_texopt.scale[1]) +
+          glm::dvec2(m->diffuse_texopt.origin_offset[0], m->diffuse_texopt.origin_offset[1]);
+    }
+    uv.emplace_back(q.x, 1.0 - q.y);
+  }
+  return uv;
+}
+
 }  // namespace
 
 RawScene load_obj(const std::filesystem::path& path, Diagnostics& out) {
@@ -77,6 +107,8 @@ RawScene load_obj(const std::filesystem::path& path, Diagnostics& out) {
   std::istringstream scan_text(text.str());
   const ObjScan scan = scan_obj(file, scan_text);
 
+  RawScene raw;
+  raw.inputs.push_back({file, "the scene file"});
   // Material libraries: tinyobjloader looks for them beside the OBJ; say which are missing.
   const std::filesystem::path directory = path.parent_path();
   std::map<std::string, std::pair<std::string, int>> definitions;  // name → (mtl file, newmtl line)
@@ -88,6 +120,7 @@ RawScene load_obj(const std::filesystem::path& path, Diagnostics& out) {
                      "material library '" + library.name + "' is not there (" + mtl.string() + "): its materials are missing"});
       continue;
     }
+    raw.inputs.push_back({mtl.string(), "material library"});
     for (const auto& [name, line] : scan_mtl_definitions(mtl_in)) definitions.emplace(name, std::make_pair(mtl.string(), line));
   }
 
@@ -97,7 +130,6 @@ RawScene load_obj(const std::filesystem::path& path, Diagnostics& out) {
   tinyobj::ObjReader reader;
   if (!reader.ParseFromFile(file, config)) throw SceneError(file, 0, reader.Error());
 
-  RawScene raw;
   raw.source = file;
   const tinyobj::attrib_t& attrib = reader.GetAttrib();
   for (std::size_t v = 0; v + 2 < attrib.vertices.size(); v += 3) {
@@ -122,6 +154,7 @@ RawScene load_obj(const std::filesystem::path& path, Diagnostics& out) {
     if (specular && material.material.reflectance == glm::dvec3(0.0)) {
       material.remark = "the file makes it specular, Ks " + rgb(m.specular) + ", which diffuse radiosity does not model";
     }
+    material.material.texture = diffuse_texture(m, material, raw, out);
     raw.materials.push_back(std::move(material));
     defined.insert(m.name);
   }
@@ -141,8 +174,13 @@ RawScene load_obj(const std::filesystem::path& path, Diagnostics& out) {
       RawFace face;
       const std::size_t count = shape.mesh.num_face_vertices[f];
       for (std::size_t k = 0; k < count; ++k) face.vertices.push_back(shape.mesh.indices[offset + k].vertex_index);
-      offset += count;
       face.material = shape.mesh.material_ids[f];
+      const auto& materials = reader.GetMaterials();
+      const bool known = face.material >= 0 && face.material < static_cast<int>(materials.size());
+      const std::vector<tinyobj::index_t> corners(shape.mesh.indices.begin() + static_cast<std::ptrdiff_t>(offset),
+                                                  shape.mesh.indices.begin() + static_cast<std::ptrdiff_t>(offset + count));
+      face.texture_uv = texture_uv(attrib, corners, known ? &materials[static_cast<std::size_t>(face.material)] : nullptr);
+      offset += count;
       face.object = shape.name;
       if (face_index < scan.face_vertices.size() && scan.face_vertices[face_index] == face.vertices) {
         face.line = scan.face_lines[face_index];
@@ -152,7 +190,7 @@ RawScene load_obj(const std::filesystem::path& path, Diagnostics& out) {
       for (int v : face.vertices) {
         if (v < 0 || v >= scan.vertex_count) throw SceneError(file, face.line, "vertex index out of range");
       }
-      add_lightmap_uvs(raw, attrib, shape.mesh.indices, offset - count, face);
+      add_lightmap_uvs(raw, texture_uv(attrib, corners, nullptr), face);
       raw.faces.push_back(std::move(face));
     }
   }
