@@ -16,6 +16,7 @@ add_library(radbake_scene STATIC
   surface_grouping.cpp
   material_policy.cpp
   build_scene.cpp
+  side_files.cpp
   obj_scan.cpp
   obj_loader.cpp
   gltf_loader.cpp

@@ -4,8 +4,10 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
-#include <fstream>
+#include <limits>
+#include <optional>
 #include <set>
+#include <vector>
 
 #include <glm/glm.hpp>
 #include <glm/gtc/matrix_transform.hpp>
@@ -22,11 +24,25 @@ bool skip_image(tinygltf::Image*, const int, std::string*, std::string*, int, in
   return true;
 }
 
-bool is_binary(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  char magic[4] = {};
-  in.read(magic, 4);
-  return in.gcount() == 4 && std::memcmp(magic, "glTF", 4) == 0;
+// tinygltf's file access through SideFiles (user_data): a uri is looked up as tinygltf joins it to
+// the base directory, so from disk it finds what tinygltf's own callbacks would.
+bool side_file_exists(const std::string& path, void* side) { return static_cast<const SideFiles*>(side)->exists(path); }
+
+std::string side_file_path(const std::string& path, void*) { return path; }  // no expansion, as tinygltf's own
+
+bool read_side_file(std::vector<unsigned char>* bytes, std::string* error, const std::string& path, void* side) {
+  const std::optional<std::string> text = static_cast<const SideFiles*>(side)->read(path);
+  if (!text) {
+    *error = "cannot be read";
+    return false;
+  }
+  bytes->assign(text->begin(), text->end());
+  return true;
+}
+
+bool refuse_write(std::string* error, const std::string&, const std::vector<unsigned char>&, void*) {
+  *error = "a scene is only read";
+  return false;
 }
 
 std::string trimmed(std::string text) {
@@ -232,14 +248,19 @@ struct Reader {
 
 }  // namespace
 
-RawScene load_gltf(const std::filesystem::path& path, Diagnostics& out) {
-  const std::string file = path.string();
+RawScene load_gltf(const std::string& file, const std::string& bytes, const SideFiles& side, Diagnostics& out) {
+  if (bytes.size() > std::numeric_limits<unsigned int>::max()) throw SceneError(file, 0, "too large for tinygltf (4 GiB)");
   tinygltf::TinyGLTF loader;
   loader.SetImageLoader(skip_image, nullptr);
+  loader.SetFsCallbacks({side_file_exists, side_file_path, read_side_file, refuse_write, const_cast<SideFiles*>(&side)});
   tinygltf::Model model;
   std::string error, warning;
-  const bool ok = is_binary(path) ? loader.LoadBinaryFromFile(&model, &error, &warning, file)
-                                  : loader.LoadASCIIFromFile(&model, &error, &warning, file);
+  const auto size = static_cast<unsigned int>(bytes.size());
+  const std::string directory = side.directory().string();
+  const bool ok = bytes.size() >= 4 && std::memcmp(bytes.data(), "glTF", 4) == 0
+                      ? loader.LoadBinaryFromMemory(&model, &error, &warning,
+                                                    reinterpret_cast<const unsigned char*>(bytes.data()), size, directory)
+                      : loader.LoadASCIIFromString(&model, &error, &warning, bytes.data(), size, directory);
   if (!ok) throw SceneError(file, 0, "not a readable glTF file: " + trimmed(error.empty() ? warning : error));
   if (!trimmed(warning).empty()) out.push_back({file, 0, Action::noted, "tinygltf: " + trimmed(warning)});
 

@@ -4,12 +4,15 @@
 // specification. Internal to radbake_scene.
 #pragma once
 
-#include <filesystem>
+#include <string>
 
 #include "scene/raw_scene.h"
+#include "scene/side_files.h"
 
 namespace radbake::scene {
 
-RawScene load_gltf(const std::filesystem::path& path, Diagnostics& out);
+// `file` names the glTF in messages, `bytes` is its content (a .glb when it starts with "glTF");
+// the buffers and images its uris name come from `side`.
+RawScene load_gltf(const std::string& file, const std::string& bytes, const SideFiles& side, Diagnostics& out);
 
 }  // namespace radbake::scene

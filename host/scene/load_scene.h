@@ -1,6 +1,7 @@
 // Loading a scene file: Wavefront OBJ (+ MTL) and glTF 2.0 (.gltf, .glb).
 //
-// One entry, load_scene(path, options). What each format's values mean:
+// One entry, load_scene(path, options), and its twin for a file held in memory (the fuzz targets'). What each format's values
+// mean:
 // - OBJ: Kd is the reflectance, Ke the emission (tinyobjloader reads both). No units, no camera.
 // - glTF: baseColorFactor (RGB) is the reflectance, emissiveFactor × KHR_materials_emissive_strength
 //   the emission; textures are ignored (noted); metres by the specification; the first camera
@@ -38,7 +39,9 @@
 #pragma once
 
 #include <filesystem>
+#include <map>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "scene/diagnostic.h"
@@ -73,5 +76,17 @@ struct LoadResult {
 
 // Throws SceneError for malformed input or an unreadable file.
 LoadResult load_scene(const std::filesystem::path& path, const LoadOptions& options = {});
+
+// A scene file held in memory with the files it names. `name` is how messages name it, and its
+// extension picks the format; `beside` holds each file by the name the scene gives it (`mtllib
+// scene.mtl`, a buffer's uri "buffer.bin"); a name it lacks is a missing file.
+struct InMemoryScene {
+  std::string name;
+  std::string bytes;
+  std::map<std::string, std::string> beside;
+};
+
+// The same loading as from a path, without touching the disk.
+LoadResult load_scene(const InMemoryScene& file, const LoadOptions& options = {});
 
 }  // namespace radbake::scene

@@ -1,10 +1,11 @@
 #include "scene/obj_loader.h"
 
 #include <cstdio>
-#include <fstream>
 #include <map>
+#include <optional>
 #include <set>
 #include <sstream>
+#include <vector>
 
 #include <tiny_obj_loader.h>
 
@@ -41,40 +42,56 @@ void report_unused_vertices(const std::string& file, const ObjScan& scan, Diagno
   }
 }
 
+// tinyobjloader's `mtllib` reads through SideFiles: the files the scan read, on disk or in memory.
+class SideMaterialReader : public tinyobj::MaterialReader {
+ public:
+  explicit SideMaterialReader(const SideFiles& side) : side_(side) {}
+  bool operator()(const std::string& name, std::vector<tinyobj::material_t>* materials, std::map<std::string, int>* names,
+                  std::string* warning, std::string* error) override {
+    const std::optional<std::string> text = side_.read(side_.path(name));
+    if (!text) return false;  // the scan has reported it
+    std::istringstream in(*text);
+    tinyobj::LoadMtl(names, materials, &in, warning, error);
+    return true;
+  }
+
+ private:
+  const SideFiles& side_;
+};
+
 }  // namespace
 
-RawScene load_obj(const std::filesystem::path& path, Diagnostics& out) {
-  const std::string file = path.string();
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw SceneError(file, 0, "cannot be read");
-  std::stringstream text;
-  text << in.rdbuf();
-  std::istringstream scan_text(text.str());
+RawScene load_obj(const std::string& file, const std::string& text, const SideFiles& side, Diagnostics& out) {
+  std::istringstream scan_text(text);
   const ObjScan scan = scan_obj(file, scan_text);
 
   // Material libraries: tinyobjloader looks for them beside the OBJ; say which are missing.
-  const std::filesystem::path directory = path.parent_path();
   std::map<std::string, std::pair<std::string, int>> definitions;  // name → (mtl file, newmtl line)
   for (const auto& library : scan.material_libraries) {
-    const std::filesystem::path mtl = directory / library.name;
-    std::ifstream mtl_in(mtl);
-    if (!mtl_in) {
+    const std::string mtl = side.path(library.name);
+    const std::optional<std::string> mtl_text = side.read(mtl);
+    if (!mtl_text) {
       out.push_back({file, library.line, Action::warned,
-                     "material library '" + library.name + "' is not there (" + mtl.string() + "): its materials are missing"});
+                     "material library '" + library.name + "' is not there (" + mtl + "): its materials are missing"});
       continue;
     }
-    for (const auto& [name, line] : scan_mtl_definitions(mtl_in)) definitions.emplace(name, std::make_pair(mtl.string(), line));
+    std::istringstream mtl_in(*mtl_text);
+    for (const auto& [name, line] : scan_mtl_definitions(mtl_in)) definitions.emplace(name, std::make_pair(mtl, line));
   }
 
-  tinyobj::ObjReaderConfig config;
-  config.triangulate = false;  // polygons as written: planarity is judged and fixed here, with a report
-  config.mtl_search_path = directory.string();
-  tinyobj::ObjReader reader;
-  if (!reader.ParseFromFile(file, config)) throw SceneError(file, 0, reader.Error());
+  tinyobj::attrib_t attrib;
+  std::vector<tinyobj::shape_t> shapes;
+  std::vector<tinyobj::material_t> materials;
+  std::string warning, error;
+  std::istringstream obj_in(text);
+  SideMaterialReader libraries(side);
+  // Polygons as written (triangulate false): planarity is judged and fixed here, with a report.
+  if (!tinyobj::LoadObj(&attrib, &shapes, &materials, &warning, &error, &obj_in, &libraries, false)) {
+    throw SceneError(file, 0, error);
+  }
 
   RawScene raw;
   raw.source = file;
-  const tinyobj::attrib_t& attrib = reader.GetAttrib();
   for (std::size_t v = 0; v + 2 < attrib.vertices.size(); v += 3) {
     raw.positions.emplace_back(attrib.vertices[v], attrib.vertices[v + 1], attrib.vertices[v + 2]);
   }
@@ -85,7 +102,7 @@ RawScene load_obj(const std::filesystem::path& path, Diagnostics& out) {
   }
 
   std::set<std::string> defined;
-  for (const tinyobj::material_t& m : reader.GetMaterials()) {
+  for (const tinyobj::material_t& m : materials) {
     RawMaterial material;
     material.material.name = m.name;
     material.material.reflectance = {m.diffuse[0], m.diffuse[1], m.diffuse[2]};
@@ -110,7 +127,7 @@ RawScene load_obj(const std::filesystem::path& path, Diagnostics& out) {
   // its lines are used only if every face's vertices agree.
   std::size_t face_index = 0;
   bool lines_match = true;
-  for (const tinyobj::shape_t& shape : reader.GetShapes()) {
+  for (const tinyobj::shape_t& shape : shapes) {
     std::size_t offset = 0;
     for (std::size_t f = 0; f < shape.mesh.num_face_vertices.size(); ++f, ++face_index) {
       RawFace face;

@@ -2,12 +2,14 @@
 // scene/obj_scan.h. Kd is the reflectance, Ke the emission. Internal to radbake_scene.
 #pragma once
 
-#include <filesystem>
+#include <string>
 
 #include "scene/raw_scene.h"
+#include "scene/side_files.h"
 
 namespace radbake::scene {
 
-RawScene load_obj(const std::filesystem::path& path, Diagnostics& out);
+// `file` names the OBJ in messages, `text` is its content; its material libraries come from `side`.
+RawScene load_obj(const std::string& file, const std::string& text, const SideFiles& side, Diagnostics& out);
 
 }  // namespace radbake::scene

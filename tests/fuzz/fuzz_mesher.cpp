@@ -60,10 +60,9 @@ void check(const Scene& scene, const PatchMesh& mesh) {
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   if (size < 1 || size > kMaxInput) return 0;
-  const auto path = radbake::fuzz::write_split("scene.obj", "scene.mtl", data + 1, size - 1);
   LoadResult loaded;
   try {
-    loaded = load_scene(path);
+    loaded = load_scene(radbake::fuzz::split("scene.obj", "scene.mtl", data + 1, size - 1));
   } catch (const SceneError&) {
     return 0;
   }

@@ -195,6 +195,31 @@ TEST(Gltf, HandWrittenGltfWithBinLoads) {
   EXPECT_TRUE(r.warnings.empty()) << listing(r.warnings);
 }
 
+// load_scene(InMemoryScene): the buffer's uri looked up among the files handed over with it.
+TEST(Gltf, HandWrittenGltfWithBinLoadsFromMemory) {
+  const auto bytes = buffer_bytes(positions(), indices());
+  const LoadResult r = load_scene(
+      InMemoryScene{"two-quads.gltf", kHandWritten, {{"two-quads.bin", std::string(bytes.begin(), bytes.end())}}});
+  expect_two_quads(r);
+  EXPECT_TRUE(r.warnings.empty()) << listing(r.warnings);
+}
+
+TEST(Gltf, ABufferTheMemoryLacksIsRefused) {
+  try {
+    load_scene(InMemoryScene{"two-quads.gltf", kHandWritten, {}});
+    FAIL() << "loaded";
+  } catch (const SceneError& e) {
+    EXPECT_EQ(e.file(), "two-quads.gltf");
+    EXPECT_NE(e.reason().find("File not found : two-quads.bin"), std::string::npos) << e.what();
+  }
+}
+
+TEST(Gltf, GlbLoadsFromMemory) {
+  const std::string glb = testing::read_file(write_model(model(), "two-quads.glb", true));
+  ASSERT_EQ(glb.compare(0, 4, "glTF"), 0);
+  expect_two_quads(load_scene(InMemoryScene{"two-quads.glb", glb, {}}));
+}
+
 TEST(Gltf, WriterGltfRoundTrip) { expect_two_quads(load_scene(write_model(model(), "two-quads.gltf", false))); }
 
 TEST(Gltf, WriterGlbRoundTrip) {

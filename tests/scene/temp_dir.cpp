@@ -1,4 +1,5 @@
 #include <fstream>
+#include <sstream>
 #include <system_error>
 #include <vector>
 
@@ -42,6 +43,14 @@ std::filesystem::path write_file(const std::filesystem::path& dir, const std::st
   std::ofstream out(path, std::ios::binary);
   out << text;
   return path;
+}
+
+std::string read_file(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  EXPECT_TRUE(in) << path;
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
 }
 
 std::vector<Diagnostic> find(const std::vector<Diagnostic>& all, Action action, std::string_view fragment) {

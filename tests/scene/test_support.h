@@ -25,6 +25,8 @@ inline std::filesystem::path project_scene(std::string_view name) { return std::
 std::filesystem::path fresh_temp_dir();
 // Writes `text` to dir/name and returns the path.
 std::filesystem::path write_file(const std::filesystem::path& dir, const std::string& name, const std::string& text);
+// The bytes of a file (for load_scene(InMemoryScene)); a test failure when it cannot be read.
+std::string read_file(const std::filesystem::path& path);
 
 // The diagnostics with this action whose message contains `fragment`.
 std::vector<Diagnostic> find(const std::vector<Diagnostic>& all, Action action, std::string_view fragment);
