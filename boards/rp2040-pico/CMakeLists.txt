@@ -26,7 +26,7 @@ file(STRINGS memory.ld _stack REGEX "^__stack_bytes = [0-9]+;")
 string(REGEX REPLACE "[^0-9]" "" _stack "${_stack}")
 set(_image radbake-rp2040-pico)
 radbake_firmware_image(${_image}
-  SOURCES main.cpp clocks.cpp flash_unique_id.cpp irq_vectors.cpp ${RADBAKE_CORTEX_M_COMMON_DIR}/startup.cpp
+  SOURCES main.cpp clocks.cpp flash_unique_id.cpp irq_vectors.cpp reboot.cpp ${RADBAKE_CORTEX_M_COMMON_DIR}/startup.cpp
           $<TARGET_OBJECTS:rp2040_boot2_block>
   LINKER_SCRIPT ${CMAKE_CURRENT_SOURCE_DIR}/memory.ld
   COMMON_DIR ${RADBAKE_CORTEX_M_COMMON_DIR}

@@ -15,6 +15,7 @@
 #include "board/board_loop.h"
 #include "dcd_rp2040.h"
 #include "pico_board.h"
+#include "radbake/build_id_record.h"
 #include "session/session.h"
 #include "usb/hid_class.h"
 #include "usb/usbd.h"
@@ -33,6 +34,10 @@ protocol::LinkKind g_link = protocol::LinkKind::usb_bulk;
 constexpr fw::usb::UsbIdentity kUsbIdentity{board::kUsbProduct,
                                             fw::usb::bcd_release(fw::kFirmwareMajor, fw::kFirmwareMinor, fw::kFirmwarePatch),
                                             g_unique_id, board::kUniqueIdBytes};
+
+// The image's build id where a host holding the UF2 finds it (radbake flash checks the flashed
+// board's HELLO against it).
+[[gnu::used]] const BuildIdRecord kBuildIdRecord = build_id_record(RADBAKE_BUILD_ID);
 
 extern "C" void radbake_board_link_write(void*, const uint8_t* bytes, size_t length) {
   if (g_link == protocol::LinkKind::usb_hid) fw::usb::hid_write(bytes, length);
@@ -68,7 +73,8 @@ struct UsbPort {
 }  // namespace
 
 extern "C" [[noreturn]] void radbake_board_main() {
-  asm volatile("cpsid i" ::: "memory");  // polled: interrupts only wake the core (dcd_wait)
+  asm volatile("cpsid i" ::: "memory");     // polled: interrupts only wake the core (dcd_wait)
+  asm volatile("" ::"r"(&kBuildIdRecord));  // referenced, so --gc-sections keeps the record
   board::clocks_init();
   board::read_flash_unique_id(g_unique_id);
   // One session from boot on, under an id that differs on every boot; bulk until the host speaks HID.

@@ -1,6 +1,6 @@
 # The USB device stack: descriptors, standard requests, the vendor (bulk) and HID class drivers.
 # Hardware-independent; a board links it with its controller driver (dcd.h), tests with a fake.
-add_library(radbake_usb STATIC usbd.cpp descriptors.cpp vendor_class.cpp hid_class.cpp)
+add_library(radbake_usb STATIC usbd.cpp descriptors.cpp vendor_class.cpp hid_class.cpp reset_class.cpp)
 add_library(radbake::usb ALIAS radbake_usb)
 target_include_directories(radbake_usb PUBLIC ${PROJECT_SOURCE_DIR}/firmware)
 target_link_libraries(radbake_usb PUBLIC radbake_protocol)

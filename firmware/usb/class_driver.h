@@ -34,4 +34,11 @@ void hid_xfer_done(uint8_t endpoint, uint16_t length);
 // A class request to the HID interface; an IN answer goes into buffer.
 ControlAnswer hid_control_request(const SetupPacket& setup, uint8_t* buffer, size_t capacity);
 
+// Reset interface driver (reset_interface.h): a class request to it, accepted with no data; an
+// accepted reboot waits for reset_status_done, which the stack calls when the request's status
+// stage completed. reset_cancel forgets it (a new SETUP or a bus reset came first).
+ControlAnswer reset_control_request(const SetupPacket& setup);
+void reset_status_done();
+void reset_cancel();
+
 }  // namespace radbake::fw::usb

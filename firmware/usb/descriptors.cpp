@@ -3,6 +3,7 @@
 #include "radbake/protocol/hid_report.h"
 #include "radbake/protocol/wire.h"
 #include "radbake/usb_identity.h"
+#include "usb/reset_interface.h"
 #include "usb/usb_config.h"
 #include "usb/usb_spec.h"
 
@@ -41,7 +42,7 @@ constexpr uint8_t kReportDescriptor[] = {
     0xC0,  // End Collection
 };
 
-constexpr size_t kConfigurationBytes = 9 + (9 + 7 + 7) + (9 + 9 + 7 + 7);
+constexpr size_t kConfigurationBytes = 9 + (9 + 7 + 7) + (9 + 9 + 7 + 7) + 9;
 
 void endpoint(WireWriter& w, const EndpointInfo& e, uint8_t interval) {
   w.u8(7);
@@ -52,15 +53,16 @@ void endpoint(WireWriter& w, const EndpointInfo& e, uint8_t interval) {
   w.u8(interval);
 }
 
-void interface(WireWriter& w, uint8_t number, uint8_t klass) {
+// Subclass and protocol 0 (HID: not a boot device) unless given.
+void interface(WireWriter& w, uint8_t number, uint8_t klass, uint8_t endpoints, uint8_t subclass = 0, uint8_t protocol = 0) {
   w.u8(9);
   w.u8(descriptor::interface);
   w.u8(number);
   w.u8(0);  // alternate setting
-  w.u8(2);  // endpoints
+  w.u8(endpoints);
   w.u8(klass);
-  w.u8(0);  // subclass: none (HID: not a boot device)
-  w.u8(0);  // protocol: none
+  w.u8(subclass);
+  w.u8(protocol);
   w.u8(0);  // no interface string
 }
 
@@ -139,13 +141,14 @@ size_t configuration_descriptor(uint8_t* out, size_t capacity) {
   w.u8(0);     // no configuration string
   w.u8(0x80);  // bus powered, no remote wakeup
   w.u8(config::kMaxPowerMilliamps / 2);
-  interface(w, config::kVendorInterface, kUsbBulkInterfaceClass);
+  interface(w, config::kVendorInterface, kUsbBulkInterfaceClass, 2);
   endpoint(w, kEndpoints[0], 0);
   endpoint(w, kEndpoints[1], 0);
-  interface(w, config::kHidInterface, 0x03);
+  interface(w, config::kHidInterface, 0x03, 2);
   hid(w);
   endpoint(w, kEndpoints[2], config::kHidIntervalMs);
   endpoint(w, kEndpoints[3], config::kHidIntervalMs);
+  interface(w, config::kResetInterface, kResetInterfaceClass, 0, kResetInterfaceSubclass, kResetInterfaceProtocol);
   if (w.ok() && w.size() != kConfigurationBytes) return 0;  // wTotalLength would lie
   return finish(w);
 }

@@ -1,6 +1,6 @@
 // The device's descriptors: one device, one configuration (a vendor interface with a bulk pair,
-// a HID interface with an interrupt pair), the HID report descriptor and the strings. Each is
-// written into a caller's buffer, little-endian through protocol::WireWriter; 0 if it does not fit.
+// a HID interface with an interrupt pair, picotool's reset interface with none), the HID report descriptor and the strings. Each
+// is written into a caller's buffer, little-endian through protocol::WireWriter; 0 if it does not fit.
 #pragma once
 
 #include <stddef.h>
@@ -28,7 +28,7 @@ inline constexpr uint8_t kStringCount = 4;
 inline constexpr uint16_t kLanguageEnglishUs = 0x0409;
 
 inline constexpr uint8_t kConfigurationValue = 1;
-inline constexpr uint8_t kInterfaceCount = 2;
+inline constexpr uint8_t kInterfaceCount = 3;
 
 struct EndpointInfo {
   uint8_t address;

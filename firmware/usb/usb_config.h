@@ -28,6 +28,9 @@ inline constexpr uint8_t kHidInterface = 1;
 inline constexpr uint8_t kHidOut = 0x02;
 inline constexpr uint8_t kHidIn = 0x82;
 inline constexpr uint8_t kHidIntervalMs = 1;
+// Interface 2: picotool's reset interface (usb/reset_interface.h), no endpoints. Last, so the
+// numbers of the two interfaces above stay what hosts already know.
+inline constexpr uint8_t kResetInterface = 2;
 
 // Control transfers are answered from one buffer: the largest descriptor must fit.
 inline constexpr size_t kControlBufferBytes = 128;

@@ -51,6 +51,7 @@ void forget_configuration() {
   for (bool& h : g_device.halted) h = false;
   vendor_reset();
   hid_reset();
+  reset_cancel();
 }
 
 ControlAnswer set_configuration(uint8_t value) {
@@ -169,6 +170,7 @@ ControlAnswer answer(const SetupPacket& s) {
   }
   if (kind == kind::klass && who == to::interface && s.index == config::kHidInterface)
     return hid_control_request(s, g_device.control, sizeof g_device.control);
+  if (kind == kind::klass && who == to::interface && s.index == config::kResetInterface) return reset_control_request(s);
   return kStall;  // no vendor requests
 }
 
@@ -183,6 +185,7 @@ void on_setup(const uint8_t (&bytes)[kSetupBytes]) {
   const SetupPacket s = parse_setup(bytes);
   g_device.ep0 = Ep0::idle;  // a SETUP ends whatever transfer was under way
   g_device.address_pending = false;
+  reset_cancel();
   const ControlAnswer a = answer(s);
   // No request here takes a data stage from the host.
   if (!a.accepted || (!is_in(s) && s.length != 0) || a.length > sizeof g_device.control) return stall_ep0();
@@ -211,6 +214,7 @@ void on_ep0_complete(uint8_t endpoint) {
       g_device.address = g_device.pending_address;
       dcd_set_address(g_device.address);
     }
+    reset_status_done();  // last: a reboot requested by this transfer leaves the bus now
   } else if (endpoint == kEp0Out && state == Ep0::status_out) {
     g_device.ep0 = Ep0::idle;
   }

@@ -15,5 +15,6 @@ void add_scene_command(CLI::App& app);
 void add_formfactors_command(CLI::App& app);
 void add_bake_command(CLI::App& app);
 void add_bench_command(CLI::App& app);
+void add_flash_command(CLI::App& app);
 
 }  // namespace radbake::cli

@@ -8,6 +8,8 @@
 #include <string>
 
 #include "commands.h"
+#include "flash/flash_error.h"
+#include "flash/usb_boards.h"
 #include "target/target_link.h"
 #include "transport/device_list.h"
 #include "transport/open_transport.h"
@@ -51,12 +53,24 @@ std::string version_of(const protocol::HelloReply& h) {
   return text;
 }
 
+// Boards in BOOTSEL (the RP2040 boot ROM, 2e8a:0003): nothing to handshake with, but what
+// `radbake flash` writes to. A libusb that cannot start is a warning, as for the targets.
+std::vector<flash::UsbBoard> bootsel_boards(std::vector<std::string>& warnings) {
+  try {
+    return flash::list_bootsel_boards();
+  } catch (const flash::FlashError& e) {
+    warnings.push_back(std::string("bootsel: ") + e.what());
+    return {};
+  }
+}
+
 int run_devices(const DevicesOptions& o) {
-  const DeviceListing listing = list_devices();
+  DeviceListing listing = list_devices();
+  const std::vector<flash::UsbBoard> bootsel = bootsel_boards(listing.warnings);
   nlohmann::json out = nlohmann::json::array();
   if (!o.json) {
     for (const auto& w : listing.warnings) std::fprintf(stderr, "radbake devices: warning: %s\n", w.c_str());
-    if (listing.devices.empty())
+    if (listing.devices.empty() && bootsel.empty())
       std::printf(
           "no radbake target found (looked for USB %s over usb, hid and serial); the emulator is always "
           "available as --target emulator\n",
@@ -87,7 +101,25 @@ int run_devices(const DevicesOptions& o) {
                   version_of(p.hello).c_str(), p.hello.arena_bytes, p.hello.max_payload);
     else std::printf("        cannot be used: %s\n", p.problem.c_str());
   }
-  if (o.json) std::printf("%s\n", nlohmann::json{{"devices", out}, {"warnings", listing.warnings}}.dump(2).c_str());
+  nlohmann::json in_bootsel = nlohmann::json::array();
+  for (const flash::UsbBoard& b : bootsel) {
+    if (o.json) {
+      in_bootsel.push_back({{"usb_id", format_usb_id(flash::kBootromUsbId)},
+                            {"path", b.path},
+                            {"serial", b.serial},
+                            {"openable", b.openable},
+                            {"problem", b.problem}});
+      continue;
+    }
+    std::printf("bootsel %-32s RP2040 boot ROM %s\n", b.path.c_str(), b.serial.empty() ? "" : ("serial " + b.serial).c_str());
+    if (b.openable)
+      std::printf("        in BOOTSEL: radbake flash%s writes the Pico image to it\n",
+                  b.serial.empty() ? "" : (" --serial " + b.serial).c_str());
+    else std::printf("        cannot be used: %s\n", b.problem.c_str());
+  }
+  if (o.json)
+    std::printf("%s\n",
+                nlohmann::json{{"devices", out}, {"bootsel", in_bootsel}, {"warnings", listing.warnings}}.dump(2).c_str());
   return 0;
 }
 

@@ -16,6 +16,7 @@ int main(int argc, char** argv) {
   radbake::cli::add_formfactors_command(app);
   radbake::cli::add_bake_command(app);
   radbake::cli::add_bench_command(app);
+  radbake::cli::add_flash_command(app);
   int code = 0;
   try {
     app.parse(argc, argv);

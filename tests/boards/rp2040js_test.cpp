@@ -67,7 +67,7 @@ TEST(Rp2040js, TheImageEnumeratesAsTheProjectsDeviceWithTheFlashIdAsItsSerial) {
   PicoHarness pico({"--unique-id", "0123456789abcdef"});
   EXPECT_NE(pico.usb().find("usb: 1209:0002 "), std::string::npos) << pico.usb();
   EXPECT_NE(pico.usb().find("'radbake' 'radbake rp2040-pico' serial 0123456789ABCDEF,"), std::string::npos) << pico.usb();
-  EXPECT_NE(pico.usb().find("configuration 1 of 64 bytes, hid report descriptor 25 bytes"), std::string::npos) << pico.usb();
+  EXPECT_NE(pico.usb().find("configuration 1 of 73 bytes, hid report descriptor 25 bytes"), std::string::npos) << pico.usb();
   TcpTransport bulk(pico.bulk());
   TargetLink link(bulk);
   const protocol::HelloReply& hello = link.handshake();

@@ -62,23 +62,33 @@ TEST(UdevRules, NameTheSharedUsbIdInEveryRule) {
   ASSERT_TRUE(file) << "cannot read " << RADBAKE_UDEV_RULES;
   const std::string vid = hex4(kUsbVendorId);
   const std::string pid = hex4(kUsbProductId);
-  std::set<std::string> subsystems;
+  const std::string bootrom = hex4(kRp2040BootromVendorId) + ":" + hex4(kRp2040BootromProductId);
+  std::set<std::string> subsystems, bootrom_subsystems;
   std::string line;
   for (int number = 1; std::getline(file, line); ++number) {
     if (line.starts_with("#")) {
-      for (const std::string& pair : id_pairs(line)) EXPECT_EQ(pair, vid + ":" + pid) << "line " << number << ": " << line;
+      for (const std::string& pair : id_pairs(line))
+        EXPECT_TRUE(pair == vid + ":" + pid || pair == bootrom) << "line " << number << ": " << line;
       continue;
     }
     const std::vector<std::string> subsystem = values_after(line, "SUBSYSTEM==\"");
     if (subsystem.empty()) continue;
-    subsystems.insert(subsystem.front());
     const std::vector<std::string> vendors = values_after(line, "{idVendor}==\"");
     const std::vector<std::string> products = values_after(line, "{idProduct}==\"");
-    EXPECT_EQ(vendors, std::vector<std::string>{vid}) << "line " << number << " must match the VID once: " << line;
-    EXPECT_EQ(products, std::vector<std::string>{pid}) << "line " << number << " must match the PID once: " << line;
+    ASSERT_EQ(vendors.size(), 1u) << "line " << number << " must match one VID: " << line;
+    ASSERT_EQ(products.size(), 1u) << "line " << number << " must match one PID: " << line;
+    if (vendors.front() + ":" + products.front() == bootrom) {
+      bootrom_subsystems.insert(subsystem.front());
+      continue;
+    }
+    subsystems.insert(subsystem.front());
+    EXPECT_EQ(vendors.front(), vid) << "line " << number << ": " << line;
+    EXPECT_EQ(products.front(), pid) << "line " << number << ": " << line;
   }
-  // The nodes the host opens: libusb's device node, hidraw, and the CDC-ACM tty.
+  // The nodes the host opens: libusb's device node, hidraw, and the CDC-ACM tty; of the boot
+  // ROM's, only the device node (radbake flash speaks PICOBOOT through libusb).
   EXPECT_EQ(subsystems, (std::set<std::string>{"hidraw", "tty", "usb"}));
+  EXPECT_EQ(bootrom_subsystems, (std::set<std::string>{"usb"}));
 }
 
 }  // namespace

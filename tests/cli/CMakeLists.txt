@@ -80,3 +80,13 @@ foreach(case
   add_test(NAME cli_bake_names_the_problem_of_${name} COMMAND radbake bake ${args})
   set_tests_properties(cli_bake_names_the_problem_of_${name} PROPERTIES PASS_REGULAR_EXPRESSION "${says}")
 endforeach()
+
+# `radbake flash`: a file that is not a UF2 and a missing board are named errors, exit 1 (the
+# flashing itself is tested against a model of the boot ROM in tests/flash).
+add_test(NAME cli_flash_names_a_bad_image COMMAND radbake flash ${PROJECT_SOURCE_DIR}/README.md --quiet)
+set_tests_properties(cli_flash_names_a_bad_image PROPERTIES PASS_REGULAR_EXPRESSION
+                     "radbake: flash: bad_image: .*README.md: [0-9]+ bytes is not a whole number of 512-byte UF2 blocks")
+set(_pico_uf2 ${RADBAKE_QEMU_IMAGES_DIR}/rp2040-pico/boards/rp2040-pico/radbake-rp2040-pico.uf2)
+add_test(NAME cli_flash_without_a_board_says_no_device COMMAND radbake flash ${_pico_uf2} --quiet)
+set_tests_properties(cli_flash_without_a_board_says_no_device PROPERTIES PASS_REGULAR_EXPRESSION
+                     "radbake: flash: no_device: no RP2040 board \\(radbake firmware or BOOTSEL\\) attached")

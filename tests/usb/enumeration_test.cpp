@@ -7,6 +7,7 @@
 #include "radbake/protocol/hid_report.h"
 #include "radbake/usb_identity.h"
 #include "transport/usb_ids.h"
+#include "usb/reset_interface.h"
 #include "usb/test_device.h"
 #include "usb/usb_config.h"
 
@@ -19,7 +20,7 @@ const Bytes kDevice = {0x12, 0x01, 0x00, 0x02, 0x00, 0x00, 0x00, 0x40, 0x09,
                        0x12, 0x02, 0x00, 0x10, 0x00, 0x01, 0x02, 0x03, 0x01};
 
 const Bytes kConfiguration = {
-    0x09, 0x02, 0x40, 0x00, 0x02, 0x01, 0x00, 0x80, 0x32,  // 64 bytes, 2 interfaces, bus powered, 100 mA
+    0x09, 0x02, 0x49, 0x00, 0x03, 0x01, 0x00, 0x80, 0x32,  // 73 bytes, 3 interfaces, bus powered, 100 mA
     0x09, 0x04, 0x00, 0x00, 0x02, 0xFF, 0x00, 0x00, 0x00,  // interface 0: vendor, 2 endpoints
     0x07, 0x05, 0x01, 0x02, 0x40, 0x00, 0x00,              // EP1 OUT bulk 64
     0x07, 0x05, 0x81, 0x02, 0x40, 0x00, 0x00,              // EP1 IN bulk 64
@@ -27,6 +28,7 @@ const Bytes kConfiguration = {
     0x09, 0x21, 0x11, 0x01, 0x00, 0x01, 0x22, 0x19, 0x00,  // HID 1.11, a 25-byte report descriptor
     0x07, 0x05, 0x82, 0x03, 0x40, 0x00, 0x01,              // EP2 IN interrupt 64, 1 ms
     0x07, 0x05, 0x02, 0x03, 0x40, 0x00, 0x01,              // EP2 OUT interrupt 64, 1 ms
+    0x09, 0x04, 0x02, 0x00, 0x00, 0xFF, 0x00, 0x01, 0x00,  // interface 2: picotool's reset (vendor 0/1), no endpoints
 };
 
 const Bytes kReportDescriptor = {
@@ -73,7 +75,7 @@ TEST_F(Enumeration, AnswersLinuxsSequenceByteForByte) {
 
   EXPECT_EQ(accepted(get_descriptor(descriptor::device, 0, 18)), kDevice);
   EXPECT_EQ(accepted(get_descriptor(descriptor::configuration, 0, 9)), Bytes(kConfiguration.begin(), kConfiguration.begin() + 9));
-  EXPECT_EQ(accepted(get_descriptor(descriptor::configuration, 0, 64)), kConfiguration);
+  EXPECT_EQ(accepted(get_descriptor(descriptor::configuration, 0, 73)), kConfiguration);
   EXPECT_EQ(accepted(get_descriptor(descriptor::string, 0, 255)), (Bytes{0x04, 0x03, 0x09, 0x04}));
   EXPECT_EQ(accepted(get_descriptor(descriptor::string, 2, 255, 0x0409)), string_descriptor_of(u"radbake emulator"));
   EXPECT_EQ(accepted(get_descriptor(descriptor::string, 1, 255, 0x0409)), string_descriptor_of(u"radbake"));
@@ -99,16 +101,26 @@ TEST_F(Enumeration, AnswersLinuxsSequenceByteForByte) {
 }
 
 TEST_F(Enumeration, EndsAShortAnswerOnAPacketBoundaryWithAZeroLengthPacket) {
-  // Windows asks for 255 bytes of configuration: 64 come, and the host must be told that is all.
-  const fake::ControlResult r = bus.control(get_descriptor(descriptor::configuration, 0, 255));
+  // A product name of the longest length, 31 characters, is a 64-byte string descriptor. Windows
+  // asks for 255 bytes: 64 come, and the host must be told that is all.
+  const std::u16string name = u"radbake board of 31 characters.";
+  const UsbIdentity longest{"radbake board of 31 characters.", kIdentity.device_release, kUniqueId, sizeof kUniqueId};
+  usbd_init(longest);
+  bus.bus_reset();
+  const fake::ControlResult r = bus.control(get_descriptor(descriptor::string, kStringProduct, 255));
   EXPECT_FALSE(r.stalled);
   EXPECT_EQ(r.problem, "");
-  EXPECT_EQ(r.data, kConfiguration);
+  EXPECT_EQ(r.data, string_descriptor_of(name));
+  EXPECT_EQ(r.data.size(), 64u);
   EXPECT_TRUE(r.ended_by_zlp);
   // Exactly as much as asked: no zero-length packet.
-  const fake::ControlResult exact = bus.control(get_descriptor(descriptor::configuration, 0, 64));
+  const fake::ControlResult exact = bus.control(get_descriptor(descriptor::string, kStringProduct, 64));
   EXPECT_FALSE(exact.ended_by_zlp);
-  EXPECT_EQ(exact.data, kConfiguration);
+  EXPECT_EQ(exact.data, string_descriptor_of(name));
+  // Nor after an answer that is not a multiple of 64 (the 73-byte configuration).
+  const fake::ControlResult configuration = bus.control(get_descriptor(descriptor::configuration, 0, 255));
+  EXPECT_FALSE(configuration.ended_by_zlp);
+  EXPECT_EQ(configuration.data, kConfiguration);
 }
 
 TEST_F(Enumeration, TruncatesEveryDescriptorToWLength) {
@@ -133,6 +145,11 @@ TEST(UsbIdentity, MatchesWhatTheHostLooksFor) {
   EXPECT_EQ(kDevice[10] | kDevice[11] << 8, radbake::kUsbProductId);
   EXPECT_EQ(radbake::radbake_usb_id, (radbake::UsbId{radbake::kUsbVendorId, radbake::kUsbProductId}));
   EXPECT_EQ(kConfiguration[9 + 5], radbake::kUsbBulkInterfaceClass) << "interface 0's class";
+  // picotool finds the reset interface by class, subclass and protocol.
+  EXPECT_EQ(kConfiguration[64 + 5], kResetInterfaceClass);
+  EXPECT_EQ(kConfiguration[64 + 6], kResetInterfaceSubclass);
+  EXPECT_EQ(kConfiguration[64 + 7], kResetInterfaceProtocol);
+  EXPECT_EQ(kConfiguration[64 + 2], config::kResetInterface);
   EXPECT_EQ(kReportDescriptor[1] | kReportDescriptor[2] << 8, radbake::kHidUsagePage);
   EXPECT_EQ(kReportDescriptor[17], radbake::protocol::kHidReportBytes) << "Report Count";
 }

@@ -102,7 +102,7 @@ TEST_F(StandardRequests, MalformedRequestsAreStalledAndChangeNothing) {
       fake::setup_packet(kOutDevice, request::get_descriptor, 0x0100, 0, 0),          // OUT direction
       fake::setup_packet(kInInterface, request::get_descriptor, 0x2200, 0, 25),       // no report descriptor on 0
       fake::setup_packet(kInInterface, request::get_descriptor, 0x2200, 0x0101, 25),  // interface 257
-      fake::setup_packet(kInInterface, request::get_status, 0, 2, 2),                 // no interface 2
+      fake::setup_packet(kInInterface, request::get_status, 0, 3, 2),                 // no interface 3
       endpoint_status(0x03),                                                          // no endpoint 3
       endpoint_status(0x0181),                                                        // high byte set
       halt(0x05, true),

@@ -150,11 +150,15 @@ TEST_F(UsbredirDevice, AnnouncesAFullSpeedDeviceWithTheStacksInterfacesAndEndpoi
   EXPECT_EQ(guest->connect->product_id, kUsbProductId);
   EXPECT_EQ(guest->connect->device_version_bcd, usb::bcd_release(0, 1, 0));
   ASSERT_TRUE(guest->interfaces.has_value());
-  ASSERT_EQ(guest->interfaces->interface_count, 2u);
+  ASSERT_EQ(guest->interfaces->interface_count, 3u);
   EXPECT_EQ(guest->interfaces->interface[0], usb::config::kVendorInterface);
   EXPECT_EQ(guest->interfaces->interface_class[0], 0xFF);
   EXPECT_EQ(guest->interfaces->interface[1], usb::config::kHidInterface);
   EXPECT_EQ(guest->interfaces->interface_class[1], 0x03);
+  EXPECT_EQ(guest->interfaces->interface[2], usb::config::kResetInterface);
+  EXPECT_EQ(guest->interfaces->interface_class[2], 0xFF);
+  EXPECT_EQ(guest->interfaces->interface_subclass[2], 0x00);
+  EXPECT_EQ(guest->interfaces->interface_protocol[2], 0x01);
   ASSERT_TRUE(guest->endpoints.has_value());
   // usb-redir indexes endpoints OUT 0-15, IN 16-31.
   const auto& e = *guest->endpoints;

@@ -12,7 +12,7 @@
 // by itself. Once it has been enumerated (usb-host.mjs) the harness says on stderr what it found
 // and where it listens:
 //
-//   usb: 1209:0002 release 0x0010 'radbake' 'radbake rp2040-pico' serial E6614103E7452D2F, configuration 1 of 64 bytes, hid report descriptor 25 bytes
+//   usb: 1209:0002 release 0x0010 'radbake' 'radbake rp2040-pico' serial E6614103E7452D2F, configuration 1 of 73 bytes, hid report descriptor 25 bytes
 //   bulk: PORT        (the vendor interface's bulk endpoints)
 //   hid: PORT         (the HID interface's reports, unframed)
 //

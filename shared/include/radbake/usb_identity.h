@@ -33,4 +33,9 @@ inline constexpr uint8_t kUsbBulkInterfaceClass = 0xFF;
 // vendor-defined), so the host can tell it from a keyboard on the same device.
 inline constexpr uint16_t kHidUsagePage = 0xFF00;
 
+// The RP2040's boot ROM in BOOTSEL mode (Raspberry Pi's VID): `radbake flash` writes the Pico
+// image through it, so the udev rule grants it too (the test checks that as well).
+inline constexpr uint16_t kRp2040BootromVendorId = 0x2E8A;
+inline constexpr uint16_t kRp2040BootromProductId = 0x0003;
+
 }  // namespace radbake
