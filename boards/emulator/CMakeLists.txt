@@ -5,7 +5,7 @@
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(usbredirparser REQUIRED IMPORTED_TARGET libusbredirparser-0.5)
 
-add_library(radbake_emulator_usb STATIC usbredir_dcd.cpp usb_link.cpp reboot.cpp)
+add_library(radbake_emulator_usb STATIC usbredir_dcd.cpp usb_link.cpp)
 target_include_directories(radbake_emulator_usb PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(radbake_emulator_usb PUBLIC radbake_usb radbake_session radbake_board_loop PRIVATE PkgConfig::usbredirparser)
 radbake_warnings(radbake_emulator_usb)

@@ -1,12 +1,14 @@
 #include "usb_link.h"
 
 #include <poll.h>
+#include <stdio.h>
 
 #include <cerrno>
 #include <cstdlib>
 #include <initializer_list>
 
 #include "usb/hid_class.h"
+#include "usb/reset_interface.h"
 #include "usb/vendor_class.h"
 #include "usbredir_dcd.h"
 
@@ -52,3 +54,18 @@ void UsbRedirPort::turn_done(fw::Session&) {
 }
 
 }  // namespace radbake::emulator
+
+// The reset interface's board hook (firmware/usb/reset_interface.h) on the emulator: it has no
+// boot ROM to reboot into and no flash to boot from, so it says what was asked on stderr and
+// carries on as it was (the request has been acknowledged; the session and the link are kept).
+// The host then waits in vain for 2e8a:0003 and its `radbake flash` times out, naming the wait.
+// Here rather than in a file of its own: this object is linked wherever the stack is (a static
+// library's lone hook would come after the stack's library asked for it, and not be found).
+void radbake::fw::board_reboot(bool to_bootsel, uint8_t disable_mask) {
+  if (to_bootsel)
+    fprintf(stderr,
+            "radbake-emulator: reset interface: reboot into BOOTSEL asked (interfaces mask 0x%02x); an emulator has no boot "
+            "ROM, carrying on\n",
+            disable_mask);
+  else fprintf(stderr, "radbake-emulator: reset interface: reboot asked; an emulator has no flash to boot, carrying on\n");
+}

@@ -16,7 +16,12 @@ using ResetUsbBoot = void (*)(uint32_t gpio_activity_pin_mask, uint32_t disable_
 constexpr uint32_t rom_code(char a, char b) { return static_cast<uint32_t>(a) | static_cast<uint32_t>(b) << 8; }
 
 void* rom_function(uint32_t code) {
-  const auto half = [](uint32_t address) { return static_cast<uintptr_t>(*reinterpret_cast<const volatile uint16_t*>(address)); };
+  // The ROM's first page is at address 0: the address goes through an empty asm, so GCC does not
+  // take the read for a null pointer's (-Warray-bounds), as pico-sdk's rom_hword_as_ptr avoids too.
+  const auto half = [](uint32_t address) {
+    __asm__("" : "+r"(address));
+    return static_cast<uintptr_t>(*reinterpret_cast<const volatile uint16_t*>(address));
+  };
   const auto lookup = reinterpret_cast<RomTableLookup>(half(0x18));
   return lookup(reinterpret_cast<const uint16_t*>(half(0x14)), code);
 }

@@ -12,7 +12,7 @@ if(NOT RADBAKE_NODE)
   set(RADBAKE_NODE "")
 endif()
 radbake_test_binary(rp2040js SOURCES rp2040js_test.cpp pico_harness.cpp
-                    LINKS radbake_bake radbake_target radbake_analytic radbake_test_support
+                    LINKS radbake_bake radbake_target radbake_analytic radbake_flash radbake_test_support
                     PROPERTIES TIMEOUT 1800 RESOURCE_LOCK rp2040js)
 target_compile_definitions(radbake_rp2040js_tests PRIVATE RADBAKE_NODE="${RADBAKE_NODE}"
                            RADBAKE_RP2040JS_DIR="${PROJECT_SOURCE_DIR}/tools/rp2040js"

@@ -15,6 +15,7 @@
 #include "bake/bake_state.h"
 #include "bake/baker.h"
 #include "fixed/fixed_solve.h"
+#include "flash/uf2_image.h"
 #include "pico_harness.h"
 #include "radbake/protocol/messages.h"
 #include "support/identical_solves.h"
@@ -74,6 +75,10 @@ TEST(Rp2040js, TheImageEnumeratesAsTheProjectsDeviceWithTheFlashIdAsItsSerial) {
   EXPECT_STREQ(hello.target_name, "rp2040-pico");
   EXPECT_EQ(hello.link, protocol::LinkKind::usb_bulk);
   EXPECT_EQ(hello.max_payload, 4096u);
+  // The build id record radbake flash reads from the UF2 is the one the running image reports.
+  const flash::FlashImage image = flash::read_uf2(testing::pico_image_path());
+  ASSERT_TRUE(image.build_id.has_value()) << "the image carries no build id record";
+  EXPECT_EQ(hello.build_id, *image.build_id);
 }
 
 TEST(Rp2040js, EveryBootHasItsOwnSession) {
