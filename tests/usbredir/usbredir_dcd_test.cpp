@@ -19,6 +19,7 @@
 #include "transport/hid_reports.h"
 #include "usb/descriptors.h"
 #include "usb/hello_frames.h"
+#include "usb/reset_interface.h"
 #include "usb/usb_config.h"
 #include "usb/usb_spec.h"
 #include "usb/usbd.h"
@@ -212,6 +213,23 @@ TEST_F(UsbredirDevice, AHelloOnBulkOutGetsItsReplyOnBulkIn) {
   EXPECT_EQ(replies[0].session, kSessionId);
   EXPECT_EQ(replies[0].link, protocol::LinkKind::usb_bulk);
   EXPECT_EQ(replies[0].max_payload, kPayload);
+}
+
+// picotool's reset interface over usb-redir: the emulator acknowledges a reboot into BOOTSEL,
+// says on stderr that it cannot (no boot ROM), and carries on serving the session.
+TEST_F(UsbredirDevice, TheResetRequestIsAcknowledgedReportedAndTheBoardCarriesOn) {
+  enumerate();
+  ::testing::internal::CaptureStderr();
+  const ControlAnswer a = control(0x21, usb::kResetRequestBootsel, 0, usb::config::kResetInterface, 0);
+  const std::string said = ::testing::internal::GetCapturedStderr();
+  EXPECT_EQ(a.status, usb_redir_success);
+  EXPECT_NE(said.find("reboot into BOOTSEL asked"), std::string::npos) << said;
+  EXPECT_EQ(control(0x21, 0x03, 0, usb::config::kResetInterface, 0).status, usb_redir_stall) << "no request 3";
+  const std::uint64_t out = guest->bulk_out(usb::config::kBulkOut, hello_frame(8));
+  const std::uint64_t in = guest->bulk_in(usb::config::kBulkIn, 4096);
+  settle();
+  EXPECT_EQ(answer_to(out).status, usb_redir_success);
+  EXPECT_EQ(hello_replies(answer_to(in).data, 8).size(), 1u) << "the session still answers";
 }
 
 // Only the guest's request is on the wire: the board's loop must take all of it before it first
