@@ -14,7 +14,8 @@ radbake_warnings(radbake-endpoint-halt)
 
 # End to end: a Linux guest under qemu-system-x86_64 enumerates the emulator's USB device over
 # usb-redir; `radbake devices` inside it handshakes over usb and hid, and bakes through each match
-# the direct link bit for bit; a bake with both bulk endpoints halted clears them and matches; a
+# the direct link bit for bit; a bake with both bulk endpoints halted clears them and matches;
+# `radbake flash` sends the reset request and names the timeout (no boot ROM to become); a
 # bake over usb and one over hid, unplugged mid-bake, fail naming the device; re-plugged, a bake
 # matches again (scripts/usb-guest-test; about 55-65 s under TCG on two busy cores). Only where QEMU, a kernel and busybox are installed, and not in sanitizer builds, whose
 # tools would run under ASan inside the emulated CPU (the release run covers the path).
