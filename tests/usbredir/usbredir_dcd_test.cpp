@@ -19,6 +19,7 @@
 #include "transport/hid_reports.h"
 #include "usb/descriptors.h"
 #include "usb/hello_frames.h"
+#include "usb/reset_interface.h"
 #include "usb/usb_config.h"
 #include "usb/usb_spec.h"
 #include "usb/usbd.h"
@@ -150,11 +151,15 @@ TEST_F(UsbredirDevice, AnnouncesAFullSpeedDeviceWithTheStacksInterfacesAndEndpoi
   EXPECT_EQ(guest->connect->product_id, kUsbProductId);
   EXPECT_EQ(guest->connect->device_version_bcd, usb::bcd_release(0, 1, 0));
   ASSERT_TRUE(guest->interfaces.has_value());
-  ASSERT_EQ(guest->interfaces->interface_count, 2u);
+  ASSERT_EQ(guest->interfaces->interface_count, 3u);
   EXPECT_EQ(guest->interfaces->interface[0], usb::config::kVendorInterface);
   EXPECT_EQ(guest->interfaces->interface_class[0], 0xFF);
   EXPECT_EQ(guest->interfaces->interface[1], usb::config::kHidInterface);
   EXPECT_EQ(guest->interfaces->interface_class[1], 0x03);
+  EXPECT_EQ(guest->interfaces->interface[2], usb::config::kResetInterface);
+  EXPECT_EQ(guest->interfaces->interface_class[2], 0xFF);
+  EXPECT_EQ(guest->interfaces->interface_subclass[2], 0x00);
+  EXPECT_EQ(guest->interfaces->interface_protocol[2], 0x01);
   ASSERT_TRUE(guest->endpoints.has_value());
   // usb-redir indexes endpoints OUT 0-15, IN 16-31.
   const auto& e = *guest->endpoints;
@@ -208,6 +213,23 @@ TEST_F(UsbredirDevice, AHelloOnBulkOutGetsItsReplyOnBulkIn) {
   EXPECT_EQ(replies[0].session, kSessionId);
   EXPECT_EQ(replies[0].link, protocol::LinkKind::usb_bulk);
   EXPECT_EQ(replies[0].max_payload, kPayload);
+}
+
+// picotool's reset interface over usb-redir: the emulator acknowledges a reboot into BOOTSEL,
+// says on stderr that it cannot (no boot ROM), and carries on serving the session.
+TEST_F(UsbredirDevice, TheResetRequestIsAcknowledgedReportedAndTheBoardCarriesOn) {
+  enumerate();
+  ::testing::internal::CaptureStderr();
+  const ControlAnswer a = control(0x21, usb::kResetRequestBootsel, 0, usb::config::kResetInterface, 0);
+  const std::string said = ::testing::internal::GetCapturedStderr();
+  EXPECT_EQ(a.status, usb_redir_success);
+  EXPECT_NE(said.find("reboot into BOOTSEL asked"), std::string::npos) << said;
+  EXPECT_EQ(control(0x21, 0x03, 0, usb::config::kResetInterface, 0).status, usb_redir_stall) << "no request 3";
+  const std::uint64_t out = guest->bulk_out(usb::config::kBulkOut, hello_frame(8));
+  const std::uint64_t in = guest->bulk_in(usb::config::kBulkIn, 4096);
+  settle();
+  EXPECT_EQ(answer_to(out).status, usb_redir_success);
+  EXPECT_EQ(hello_replies(answer_to(in).data, 8).size(), 1u) << "the session still answers";
 }
 
 // Only the guest's request is on the wire: the board's loop must take all of it before it first
