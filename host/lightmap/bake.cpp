@@ -27,6 +27,15 @@ glm::dvec3 smooth_value(const Atlas& atlas, const scene::PatchMesh& mesh, const 
 
 }  // namespace
 
+void copy_texel_sources(image::LinearImage& image, const std::vector<int>& texel_source) {
+  for (std::size_t t = 0; t < texel_source.size(); ++t) {
+    const int source = texel_source[t];
+    if (source < 0 || static_cast<std::size_t>(source) == t) continue;
+    const auto s = static_cast<std::size_t>(source) * 3;
+    image.rgb[t * 3] = image.rgb[s], image.rgb[t * 3 + 1] = image.rgb[s + 1], image.rgb[t * 3 + 2] = image.rgb[s + 2];
+  }
+}
+
 image::LinearImage bake_lightmap(const Atlas& atlas, const scene::PatchMesh& mesh, const LightmapValues& values,
                                  Shading shading) {
   if (shading == Shading::smooth && values.per_vertex.size() != mesh.positions.size())
@@ -50,12 +59,7 @@ image::LinearImage bake_lightmap(const Atlas& atlas, const scene::PatchMesh& mes
                                                       : smooth_value(atlas, mesh, values.per_vertex, patch, {x + 0.5, y + 0.5});
     image.set(x, y, glm::vec3(value));
   }
-  for (std::size_t t = 0; t < texels; ++t) {
-    const int source = atlas.texel_source[t];
-    if (source < 0 || static_cast<std::size_t>(source) == t) continue;
-    const auto s = static_cast<std::size_t>(source) * 3;
-    image.rgb[t * 3] = image.rgb[s], image.rgb[t * 3 + 1] = image.rgb[s + 1], image.rgb[t * 3 + 2] = image.rgb[s + 2];
-  }
+  copy_texel_sources(image, atlas.texel_source);
   return image;
 }
 

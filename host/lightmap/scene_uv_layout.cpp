@@ -16,16 +16,11 @@
 
 #include "lightmap/nearest_texel.h"
 #include "lightmap/patch_interpolation.h"
+#include "scene/number_text.h"
 
 namespace radbake::lightmap {
 
 namespace {
-
-std::string number(double value) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.6g", value);
-  return text;
-}
 
 // Items (patches, UV triangles) by the cells of a uniform grid their bounding boxes touch.
 class SpatialGrid {
@@ -201,8 +196,8 @@ void check_uvs(const scene::Scene& scene) {
   for (const scene::LightmapUvTriangle& t : scene.lightmap_uvs)
     for (const glm::dvec2& uv : t.uv)
       if (!(uv.x >= -1e-6 && uv.x <= 1 + 1e-6 && uv.y >= -1e-6 && uv.y <= 1 + 1e-6))
-        throw std::invalid_argument("--uv scene: " + attribute + " of " + t.where + " is (" + number(uv.x) + ", " + number(uv.y) +
-                                    "), outside [0, 1]: a lightmap layout must lie on its image");
+        throw std::invalid_argument("--uv scene: " + attribute + " of " + t.where + " is (" + scene::number_text(uv.x) + ", " +
+                                    scene::number_text(uv.y) + "), outside [0, 1]: a lightmap layout must lie on its image");
 }
 
 int page_side(const scene::Scene& scene, double texels_per_unit, int max_size, double& used) {
@@ -266,7 +261,8 @@ void rasterise(const scene::Scene& scene, const Locator& locator, SceneUvLayout&
 SceneUvLayout build_scene_uv_layout(const scene::Scene& scene, const scene::PatchMesh& mesh, double texels_per_unit,
                                     int max_size) {
   if (!std::isfinite(texels_per_unit) || !(texels_per_unit > 0))
-    throw std::invalid_argument("--uv scene: texels per unit must be finite and positive, not " + number(texels_per_unit));
+    throw std::invalid_argument("--uv scene: texels per unit must be finite and positive, not " +
+                                scene::number_text(texels_per_unit));
   if (max_size < 16)
     throw std::invalid_argument("--uv scene: the page size limit must be at least 16, not " + std::to_string(max_size));
   check_uvs(scene);
@@ -295,10 +291,10 @@ SceneUvLayout build_scene_uv_layout(const scene::Scene& scene, const scene::Patc
   rasterise(scene, locator, layout);
   if (layout.overlap_fraction > kMaxUvOverlap)
     throw std::invalid_argument("--uv scene: the " + scene.lightmap_uv_attribute + " triangles overlap on " +
-                                number(100.0 * layout.overlap_fraction) + " % of the texels they cover (" +
+                                scene::number_text(100.0 * layout.overlap_fraction) + " % of the texels they cover (" +
                                 std::to_string(layout.overlapped_texels) + " of " + std::to_string(layout.claimed_texels) +
                                 " at " + std::to_string(layout.size) + " × " + std::to_string(layout.size) + "), more than " +
-                                number(100.0 * kMaxUvOverlap) + " %: a texel can hold the light of one place only");
+                                scene::number_text(100.0 * kMaxUvOverlap) + " %: a texel can hold the light of one place only");
 
   layout.vertex_uv.assign(mesh.positions.size(), glm::dvec2(0.0));
   std::vector<bool> done(mesh.positions.size(), false);
@@ -352,12 +348,7 @@ image::LinearImage bake_scene_uv_lightmap(const SceneUvLayout& layout, const sce
     image.set(static_cast<int>(t % static_cast<std::size_t>(n)), static_cast<int>(t / static_cast<std::size_t>(n)),
               glm::vec3(value));
   }
-  for (std::size_t t = 0; t < texels; ++t) {
-    const int source = layout.texel_source[t];
-    if (source < 0 || static_cast<std::size_t>(source) == t) continue;
-    const auto s = static_cast<std::size_t>(source) * 3;
-    image.rgb[t * 3] = image.rgb[s], image.rgb[t * 3 + 1] = image.rgb[s + 1], image.rgb[t * 3 + 2] = image.rgb[s + 2];
-  }
+  copy_texel_sources(image, layout.texel_source);
   return image;
 }
 

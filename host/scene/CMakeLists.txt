@@ -8,6 +8,7 @@ pkg_check_modules(RADBAKE_STB REQUIRED IMPORTED_TARGET stb)  # stb_image (libstb
 
 add_library(radbake_scene STATIC
   diagnostic.cpp
+  number_text.cpp
   scene.cpp
   units.cpp
   polygon.cpp

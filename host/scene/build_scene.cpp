@@ -16,16 +16,11 @@
 #include "scene/surface_grouping.h"
 #include "scene/units.h"
 #include "scene/weld.h"
+#include "scene/number_text.h"
 
 namespace radbake::scene {
 
 namespace {
-
-std::string number(double value) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.6g", value);
-  return text;
-}
 
 // Faces without a material get one grey default (appended once).
 void give_default_material(RawScene& raw, double reflectance, Diagnostics& out) {
@@ -42,7 +37,7 @@ void give_default_material(RawScene& raw, double reflectance, Diagnostics& out) 
   }
   out.push_back({raw.source, 0, Action::fixed,
                  std::to_string(missing) + (missing == 1 ? " face has" : " faces have") +
-                     " no material: given 'default', grey reflectance " + number(reflectance)});
+                     " no material: given 'default', grey reflectance " + number_text(reflectance)});
 }
 
 double face_extent(const RawScene& raw) {
@@ -207,8 +202,8 @@ Scene build_scene(RawScene raw, const LoadOptions& options, Diagnostics& out) {
     scene.metres_per_unit = guess_metres_per_unit(scene.extent());
     scene.units_source = UnitsSource::guessed;
     out.push_back({raw.source, 0, Action::noted,
-                   "the file has no units; its extent " + number(scene.extent()) + " reads as " +
-                       units_name(scene.metres_per_unit) + " (" + number(scene.extent() * scene.metres_per_unit) +
+                   "the file has no units; its extent " + number_text(scene.extent()) + " reads as " +
+                       units_name(scene.metres_per_unit) + " (" + number_text(scene.extent() * scene.metres_per_unit) +
                        " m; 100 units or more are taken as millimetres); --units says otherwise"});
   }
   return scene;

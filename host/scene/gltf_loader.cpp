@@ -18,6 +18,7 @@
 #include <tiny_gltf.h>
 
 #include "scene/material_texture.h"
+#include "scene/number_text.h"
 
 namespace radbake::scene {
 
@@ -82,12 +83,6 @@ std::string trimmed(std::string text) {
   return text;
 }
 
-std::string rgb(const glm::dvec3& c) {
-  char text[96];
-  std::snprintf(text, sizeof text, "(%.6g, %.6g, %.6g)", c.x, c.y, c.z);
-  return text;
-}
-
 struct Reader {
   const std::string& file;
   const tinygltf::Model& model;
@@ -143,7 +138,8 @@ struct Reader {
       std::memcpy(xyz, data + i * stride, sizeof xyz);
       points[i] = glm::dvec3(xyz[0], xyz[1], xyz[2]);
       if (!std::isfinite(points[i].x) || !std::isfinite(points[i].y) || !std::isfinite(points[i].z)) {
-        throw SceneError(file, 0, where + ": POSITION " + std::to_string(i) + " is " + rgb(points[i]) + ", not a finite point");
+        throw SceneError(file, 0,
+                         where + ": POSITION " + std::to_string(i) + " is " + rgb_text(points[i]) + ", not a finite point");
       }
     }
     return points;
@@ -368,7 +364,7 @@ int base_colour_texture(const tinygltf::Model& model, const tinygltf::Material& 
   TextureSource source;
   source.material = material.material.name;
   source.file = material.file;
-  source.fallback = "the base colour factor " + rgb(material.material.reflectance);
+  source.fallback = "the base colour factor " + rgb_text(material.material.reflectance);
   const int t = gm.pbrMetallicRoughness.baseColorTexture.index;
   if (t >= static_cast<int>(model.textures.size())) {
     source.named = "textures[" + std::to_string(t) + "]";
@@ -462,7 +458,7 @@ RawScene load_gltf(const std::string& file, const std::string& bytes, const Side
     if (gm.emissiveTexture.index >= 0) {
       out.push_back({file, 0, Action::noted,
                      "material '" + material.material.name + "': emissive texture ignored; the factor " +
-                         rgb(material.material.emission) + " is its emission"});
+                         rgb_text(material.material.emission) + " is its emission"});
     }
     raw.materials.push_back(std::move(material));
   }

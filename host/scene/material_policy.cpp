@@ -1,4 +1,5 @@
 #include "scene/material_policy.h"
+#include "scene/number_text.h"
 
 #include <cmath>
 #include <cstdio>
@@ -10,12 +11,6 @@
 namespace radbake::scene {
 
 namespace {
-
-std::string rgb(const glm::dvec3& c) {
-  char text[96];
-  std::snprintf(text, sizeof text, "(%.6g, %.6g, %.6g)", c.x, c.y, c.z);
-  return text;
-}
 
 bool finite(const glm::dvec3& c) { return std::isfinite(c.x) && std::isfinite(c.y) && std::isfinite(c.z); }
 
@@ -29,9 +24,9 @@ void apply_material_policy(std::vector<RawMaterial>& materials, const std::vecto
     const std::string name = "material '" + mat.name + "'";
     const std::string unused = used[m] ? "" : " (no face uses it)";
     if (!finite(mat.reflectance))
-      throw SceneError(raw.file, raw.line, name + ": reflectance " + rgb(mat.reflectance) + " is not a number");
+      throw SceneError(raw.file, raw.line, name + ": reflectance " + rgb_text(mat.reflectance) + " is not a number");
     if (!finite(mat.emission))
-      throw SceneError(raw.file, raw.line, name + ": emission " + rgb(mat.emission) + " is not a number");
+      throw SceneError(raw.file, raw.line, name + ": emission " + rgb_text(mat.emission) + " is not a number");
 
     // A textured material's factor multiplies its texels (exporters write Kd 1 1 1 beside a map_Kd):
     // the ceiling applies to each patch's product instead (scene/mesher.h), not to the factor.
@@ -43,19 +38,19 @@ void apply_material_policy(std::vector<RawMaterial>& materials, const std::vecto
       char limit[32];
       std::snprintf(limit, sizeof limit, "%.6g", max_reflectance);
       out.push_back({raw.file, raw.line, Action::fixed,
-                     name + ": reflectance " + rgb(mat.reflectance) + " is above the reflectance ceiling " + limit +
-                         ", which bounds the shots a solve needs (at 1 it would never converge); clamped to " + rgb(clamped) +
-                         unused});
+                     name + ": reflectance " + rgb_text(mat.reflectance) + " is above the reflectance ceiling " + limit +
+                         ", which bounds the shots a solve needs (at 1 it would never converge); clamped to " +
+                         rgb_text(clamped) + unused});
     }
     if (glm::any(glm::lessThan(mat.reflectance, glm::dvec3(0.0)))) {
       out.push_back({raw.file, raw.line, Action::fixed,
-                     name + ": negative reflectance " + rgb(mat.reflectance) + " clamped to " + rgb(clamped) + unused});
+                     name + ": negative reflectance " + rgb_text(mat.reflectance) + " clamped to " + rgb_text(clamped) + unused});
     }
     mat.reflectance = clamped;
     if (glm::any(glm::lessThan(mat.emission, glm::dvec3(0.0)))) {
       const glm::dvec3 e = glm::max(mat.emission, glm::dvec3(0.0));
       out.push_back({raw.file, raw.line, Action::fixed,
-                     name + ": negative emission " + rgb(mat.emission) + " clamped to " + rgb(e) + unused});
+                     name + ": negative emission " + rgb_text(mat.emission) + " clamped to " + rgb_text(e) + unused});
       mat.emission = e;
     }
   }

@@ -7,16 +7,11 @@
 #include <glm/glm.hpp>
 
 #include "scene/polygon.h"
+#include "scene/number_text.h"
 
 namespace radbake::scene {
 
 namespace {
-
-std::string number(double value) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.3g", value);
-  return text;
-}
 
 std::vector<glm::dvec3> points_of(const std::vector<int>& vertices, const std::vector<glm::dvec3>& positions) {
   std::vector<glm::dvec3> points;
@@ -70,7 +65,7 @@ std::vector<PlanarFace> make_planar_faces(const RawScene& raw, const std::vector
     while (vertices.size() > 1 && vertices.front() == vertices.back()) vertices.pop_back();
     if (vertices.size() < 3) {
       out.push_back({raw.source, rf.line, Action::dropped,
-                     rf.where + " has fewer than 3 distinct vertices (points closer than " + number(tolerance) +
+                     rf.where + " has fewer than 3 distinct vertices (points closer than " + number_text(tolerance, 3) +
                          " are one): it has no area"});
       continue;
     }
@@ -119,9 +114,9 @@ std::vector<PlanarFace> make_planar_faces(const RawScene& raw, const std::vector
                           vertices[static_cast<std::size_t>(t[2])]});
       }
     }
-    std::string message = rf.where + " is not planar: a vertex lies " + number(deviation) + " units from its mean plane (" +
-                          number(100.0 * deviation / diameter(points)) + "% of its size); split into " +
-                          std::to_string(pieces.size()) + " triangles";
+    std::string message = rf.where + " is not planar: a vertex lies " + number_text(deviation, 3) +
+                          " units from its mean plane (" + number_text(100.0 * deviation / diameter(points), 3) +
+                          "% of its size); split into " + std::to_string(pieces.size()) + " triangles";
     if (!along.empty()) message += " along the diagonal between its vertices " + along;
     out.push_back({raw.source, rf.line, Action::fixed, message});
     for (auto& piece : pieces) {
