@@ -174,7 +174,7 @@ struct Reader {
         if (size == 4) {
           float f;
           std::memcpy(&f, at, 4);
-          value = f;
+          value = static_cast<double>(f);
         } else if (size == 2) {
           std::uint16_t u16;
           std::memcpy(&u16, at, 2);

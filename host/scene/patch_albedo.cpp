@@ -1,5 +1,6 @@
 #include "scene/patch_albedo.h"
 
+#include <limits>
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -36,7 +37,7 @@ glm::dvec3 patch_albedo(const Texture& texture, const std::vector<TextureTriangl
   const std::vector<glm::dvec2> patch = frame.project(points);
   const double patch_area = std::abs(signed_area(patch));
   if (!(patch_area > 0.0)) return glm::dvec3(1.0);
-  glm::dvec2 lo(INFINITY), hi(-INFINITY);
+  glm::dvec2 lo(std::numeric_limits<double>::infinity()), hi(-std::numeric_limits<double>::infinity());
   for (const glm::dvec2& q : patch) {
     lo = glm::min(lo, q);
     hi = glm::max(hi, q);

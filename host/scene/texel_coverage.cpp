@@ -1,5 +1,6 @@
 #include "scene/texel_coverage.h"
 
+#include <limits>
 #include <algorithm>
 #include <cmath>
 
@@ -31,7 +32,7 @@ TexelIntegral integrate_texels(const Texture& texture, const std::vector<glm::dv
   if (uv.size() < 3 || texture.width <= 0 || texture.height <= 0) return r;
   // Texel space: one unit a texel.
   std::vector<glm::dvec2> p;
-  glm::dvec2 lo(INFINITY), hi(-INFINITY);
+  glm::dvec2 lo(std::numeric_limits<double>::infinity()), hi(-std::numeric_limits<double>::infinity());
   for (const glm::dvec2& q : uv) {
     p.emplace_back(q.x * texture.width, q.y * texture.height);
     lo = glm::min(lo, p.back());
@@ -52,7 +53,7 @@ TexelIntegral integrate_texels(const Texture& texture, const std::vector<glm::dv
     const double ya = y0 + static_cast<double>(j) * k;
     const std::vector<glm::dvec2> row = clip_axis(clip_axis(p, 1, ya, true), 1, ya + k, false);
     if (row.size() < 3) continue;
-    double row_lo = INFINITY, row_hi = -INFINITY;
+    double row_lo = std::numeric_limits<double>::infinity(), row_hi = -std::numeric_limits<double>::infinity();
     for (const glm::dvec2& q : row) {
       row_lo = std::min(row_lo, q.x);
       row_hi = std::max(row_hi, q.x);
@@ -62,7 +63,8 @@ TexelIntegral integrate_texels(const Texture& texture, const std::vector<glm::dv
     // Cells wholly inside need no clip: the polygon's left edge x(y) is convex and its right edge
     // concave, so over the strip the section [left, right] is narrowest at the strip's top or
     // bottom line, where the clip left vertices exactly on the line.
-    double top_lo = INFINITY, top_hi = -INFINITY, bottom_lo = INFINITY, bottom_hi = -INFINITY;
+    double top_lo = std::numeric_limits<double>::infinity(), top_hi = -std::numeric_limits<double>::infinity(),
+           bottom_lo = std::numeric_limits<double>::infinity(), bottom_hi = -std::numeric_limits<double>::infinity();
     for (const glm::dvec2& q : row) {
       if (q.y == ya) top_lo = std::min(top_lo, q.x), top_hi = std::max(top_hi, q.x);
       if (q.y == ya + k) bottom_lo = std::min(bottom_lo, q.x), bottom_hi = std::max(bottom_hi, q.x);
