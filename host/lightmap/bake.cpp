@@ -27,6 +27,15 @@ glm::dvec3 smooth_value(const Atlas& atlas, const scene::PatchMesh& mesh, const 
 
 }  // namespace
 
+void check_values(const scene::PatchMesh& mesh, const LightmapValues& values, Shading shading) {
+  if (shading == Shading::smooth && values.per_vertex.size() != mesh.positions.size())
+    throw std::invalid_argument("lightmap: smooth shading needs one value per mesh vertex (" +
+                                std::to_string(mesh.positions.size()) + "), got " + std::to_string(values.per_vertex.size()));
+  if (shading == Shading::flat && values.per_patch.size() != mesh.patches.size())
+    throw std::invalid_argument("lightmap: flat shading needs one value per patch (" + std::to_string(mesh.patches.size()) +
+                                "), got " + std::to_string(values.per_patch.size()));
+}
+
 void copy_texel_sources(image::LinearImage& image, const std::vector<int>& texel_source) {
   for (std::size_t t = 0; t < texel_source.size(); ++t) {
     const int source = texel_source[t];
@@ -38,12 +47,7 @@ void copy_texel_sources(image::LinearImage& image, const std::vector<int>& texel
 
 image::LinearImage bake_lightmap(const Atlas& atlas, const scene::PatchMesh& mesh, const LightmapValues& values,
                                  Shading shading) {
-  if (shading == Shading::smooth && values.per_vertex.size() != mesh.positions.size())
-    throw std::invalid_argument("lightmap: smooth shading needs one value per mesh vertex (" +
-                                std::to_string(mesh.positions.size()) + "), got " + std::to_string(values.per_vertex.size()));
-  if (shading == Shading::flat && values.per_patch.size() != mesh.patches.size())
-    throw std::invalid_argument("lightmap: flat shading needs one value per patch (" + std::to_string(mesh.patches.size()) +
-                                "), got " + std::to_string(values.per_patch.size()));
+  check_values(mesh, values, shading);
   const std::size_t texels = static_cast<std::size_t>(atlas.width) * static_cast<std::size_t>(atlas.height);
   if (atlas.texel_patch.size() != texels || atlas.texel_source.size() != texels)
     throw std::invalid_argument("lightmap: the atlas's texel maps do not match its size");

@@ -26,6 +26,10 @@ struct LightmapValues {
 // bilinear on a quad, barycentric on a triangle), each other texel of a chart's cell the value of
 // the covered texel it repeats (Atlas::texel_source), black elsewhere. The values the mode needs
 // must be sized like the mesh (std::invalid_argument naming which).
+// Throws std::invalid_argument naming what is missing when `values` lacks what `shading` reads
+// (one per mesh vertex for smooth, one per patch for flat).
+void check_values(const scene::PatchMesh& mesh, const LightmapValues& values, Shading shading);
+
 // Edge dilation: each texel whose source (Atlas::texel_source's convention: the covered texel it
 // repeats, itself when covered, -1 for none) is another takes that texel's value.
 void copy_texel_sources(image::LinearImage& image, const std::vector<int>& texel_source);

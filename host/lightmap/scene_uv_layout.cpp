@@ -323,12 +323,7 @@ SceneUvLayout build_scene_uv_layout(const scene::Scene& scene, const scene::Patc
 
 image::LinearImage bake_scene_uv_lightmap(const SceneUvLayout& layout, const scene::PatchMesh& mesh, const LightmapValues& values,
                                           Shading shading) {
-  if (shading == Shading::smooth && values.per_vertex.size() != mesh.positions.size())
-    throw std::invalid_argument("lightmap: smooth shading needs one value per mesh vertex (" +
-                                std::to_string(mesh.positions.size()) + "), got " + std::to_string(values.per_vertex.size()));
-  if (shading == Shading::flat && values.per_patch.size() != mesh.patches.size())
-    throw std::invalid_argument("lightmap: flat shading needs one value per patch (" + std::to_string(mesh.patches.size()) +
-                                "), got " + std::to_string(values.per_patch.size()));
+  check_values(mesh, values, shading);
   const int n = layout.size;
   image::LinearImage image(n, n);
   const std::size_t texels = layout.texel_patch.size();

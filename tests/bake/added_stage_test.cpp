@@ -16,6 +16,7 @@
 #include "bake/form_factor_stage.h"
 #include "bake/scene_stage.h"
 #include "bake/stage.h"
+#include "bake_folder.h"
 #include "test_support.h"
 
 namespace radbake::bake {
@@ -55,15 +56,7 @@ const StageRegistration kSolvedArea{{.name = "solved_area",
                                      .section = "solved_area"}};
 const StageRegistration kAreaNote{{.name = "area_note", .phase = Phase::display, .order = 200, .run = area_note}};
 
-BakeOptions small_bake(const std::filesystem::path& dir) {
-  BakeOptions o;
-  o.scene = scene::testing::project_scene("cornell-box.obj");
-  o.out = dir / "out";
-  o.patch_size = 140;
-  o.ff_samples = 4;
-  o.cache_dir = dir / "cache";
-  return o;
-}
+BakeOptions small_bake(const std::filesystem::path& dir) { return testing::small_bake(dir / "out", dir / "cache"); }
 
 double solved_patch_area(const BakeResult& r, const BakeOptions& o) {
   const LoadedScene loaded = run_load_stage(o.scene, "");

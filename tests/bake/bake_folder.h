@@ -1,4 +1,5 @@
-// What the bake tests read back from a bake's folder.
+// What the bake tests share: the small bake most of them run, and what they read back from a
+// bake's folder.
 #pragma once
 
 #include <filesystem>
@@ -8,9 +9,22 @@
 #include <glm/vec3.hpp>
 #include <gtest/gtest.h>
 
+#include "bake/bake_options.h"
 #include "bake/bake_state.h"
+#include "test_support.h"
 
 namespace radbake::bake::testing {
+
+// The project's Cornell box, coarse (153 patches) and with few rays, so a bake takes a second.
+inline BakeOptions small_bake(const std::filesystem::path& out, const std::filesystem::path& cache) {
+  BakeOptions o;
+  o.scene = scene::testing::project_scene("cornell-box.obj");
+  o.out = out;
+  o.patch_size = 140;
+  o.ff_samples = 4;
+  o.cache_dir = cache;
+  return o;
+}
 
 // The radiosity a bake left in its folder's state, per patch (a test failure and nothing when the
 // folder has no state).

@@ -29,23 +29,13 @@ namespace {
 using scene::testing::fresh_temp_dir;
 using scene::testing::project_scene;
 using testing::radiosity_of;
+using testing::small_bake;
 
 std::string read_text(const std::filesystem::path& p) {
   std::ifstream in(p, std::ios::binary);
   std::stringstream s;
   s << in.rdbuf();
   return s.str();
-}
-
-// The project's Cornell box, coarse (153 patches) and with few rays, so a bake takes a second.
-BakeOptions small_bake(const std::filesystem::path& out, const std::filesystem::path& cache) {
-  BakeOptions o;
-  o.scene = project_scene("cornell-box.obj");
-  o.out = out;
-  o.patch_size = 140;
-  o.ff_samples = 4;
-  o.cache_dir = cache;
-  return o;
 }
 
 // The Cornell box in `dir` with its red wall reflecting `red`: called again on the same folder, the

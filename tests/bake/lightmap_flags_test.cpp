@@ -25,17 +25,7 @@ namespace {
 using scene::testing::fresh_temp_dir;
 using scene::testing::project_scene;
 using testing::radiosity_of;
-
-// The project's Cornell box, coarse (153 patches) and with few rays, so a bake takes a second.
-BakeOptions small_bake(const std::filesystem::path& out, const std::filesystem::path& cache) {
-  BakeOptions o;
-  o.scene = project_scene("cornell-box.obj");
-  o.out = out;
-  o.patch_size = 140;
-  o.ff_samples = 4;
-  o.cache_dir = cache;
-  return o;
-}
+using testing::small_bake;
 
 TEST(LightmapFlags, ADensityOrPageLimitChangeRunsOnlyTheDisplayAndWritesPages) {
   const auto dir = fresh_temp_dir();
