@@ -5,9 +5,12 @@
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(usbredirparser REQUIRED IMPORTED_TARGET libusbredirparser-0.5)
 
-add_library(radbake_emulator_usb STATIC usbredir_dcd.cpp usb_link.cpp)
+# bootrom_usbredir is the board's boot ROM (--bootrom model): host/flash's PICOBOOT model served
+# over usb-redir as a device of its own.
+add_library(radbake_emulator_usb STATIC usbredir_dcd.cpp usb_link.cpp bootrom_usbredir.cpp)
 target_include_directories(radbake_emulator_usb PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(radbake_emulator_usb PUBLIC radbake_usb radbake_session radbake_board_loop PRIVATE PkgConfig::usbredirparser)
+target_link_libraries(radbake_emulator_usb PUBLIC radbake_usb radbake_session radbake_board_loop radbake_flash
+                      PRIVATE PkgConfig::usbredirparser)
 radbake_warnings(radbake_emulator_usb)
 
 add_executable(radbake-emulator main.cpp)

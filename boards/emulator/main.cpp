@@ -3,12 +3,24 @@
 //
 //   radbake-emulator [--profile 16k|64k|264k] [--arena-bytes N]
 //                    [--link stdio|pty|tcp:PORT|usbredir:PORT] [--session ID]
+//                    [--bootrom none|model] [--bootrom-vanish-after N]
 //
 // With --link pty it prints the terminal's path on stderr ("pty: /dev/pts/N"); with tcp it
 // listens on 127.0.0.1:PORT (0: any free port, printed as "tcp: PORT") and serves one host.
 // usbredir:PORT listens the same way ("usbredir: PORT") for one usb-redir peer, such as QEMU's
 // `-chardev socket,id=C,host=127.0.0.1,port=PORT -device usb-redir,chardev=C`: the board is the
 // server, as with tcp, so a port of 0 cannot race, and QEMU, started after it, connects.
+//
+// --bootrom model (usbredir only): the reset interface's BOOTSEL request makes the board leave
+// the bus (its usb-redir connection closes) and come back on the same port as the RP2040's boot
+// ROM, 2e8a:0003 with the PICOBOOT interface (bootrom_usbredir.h), serving the boot ROM model's
+// 2 MiB flash. Its REBOOT boots the flash: the board comes back as radbake firmware reporting the
+// build id of the image written there (its build-id record, radbake/build_id_record.h); a flash
+// without one (nothing written, or a write cut short) boots into BOOTSEL again, as a board with
+// no valid image does. --bootrom-vanish-after N: the first boot ROM leaves the bus mid-flash once
+// N WRITE commands were acknowledged, and the board is then plugged back in BOOTSEL (the
+// fault spent), as the error `radbake flash` gives tells a user to do. QEMU's usb-redir chardev
+// (reconnect=1) connects again to each; the serial number stays the same throughout.
 #include <fcntl.h>
 #include <netinet/in.h>
 #include <poll.h>
@@ -23,9 +35,13 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <optional>
 #include <string>
+#include <vector>
 
 #include "board.h"
+#include "bootrom_usbredir.h"
+#include "flash/uf2_image.h"
 #include "board/board_loop.h"
 #include "session/session.h"
 #include "usb/descriptors.h"
@@ -41,12 +57,15 @@ struct Options {
   emulator::Profile profile = emulator::kProfiles[2];
   std::string link = "stdio";
   uint32_t session = 0;
+  bool bootrom = false;
+  std::optional<int> vanish_after_writes;
 };
 
 [[noreturn]] void usage(const char* why) {
   std::fprintf(stderr,
                "radbake-emulator: %s\nusage: radbake-emulator [--profile 16k|64k|264k] [--arena-bytes N] "
-               "[--link stdio|pty|tcp:PORT|usbredir:PORT] [--session ID]\n",
+               "[--link stdio|pty|tcp:PORT|usbredir:PORT] [--session ID] [--bootrom none|model] "
+               "[--bootrom-vanish-after N]\n",
                why);
   std::exit(2);
 }
@@ -70,6 +89,14 @@ Options parse(int argc, char** argv) {
       o.profile.arena_bytes = n;
     } else if (arg == "--link") {
       o.link = value;
+    } else if (arg == "--bootrom") {
+      if (value != "none" && value != "model") usage(("--bootrom must be none or model, not " + value).c_str());
+      o.bootrom = value == "model";
+    } else if (arg == "--bootrom-vanish-after") {
+      char* end = nullptr;
+      const long n = std::strtol(value.c_str(), &end, 10);
+      if (*end != '\0' || n < 0 || n > 512) usage("--bootrom-vanish-after must be 0..512 (WRITE commands)");
+      o.vanish_after_writes = static_cast<int>(n);
     } else if (arg == "--session") {
       o.session = static_cast<uint32_t>(std::strtoul(value.c_str(), nullptr, 0));
     } else {
@@ -179,10 +206,10 @@ uint8_t g_usb_id[6] = {'R', 'B', 'E', 'M'};
 emulator::UsbLink g_usb_link;
 
 // The session behind the USB stack, the stack behind usb-redir, run by the boards' loop with
-// usb-redir as its port (usb_link.h). The peer hanging up is the device unplugged: like the other
-// links, the board then exits.
-int serve_usbredir(const Options& options, int port) {
-  const int connection = accept_one(port, "usbredir");
+// usb-redir as its port (usb_link.h), reporting `build_id`. The peer hanging up is the device
+// unplugged: like the other links, the board then exits. True when the board left the bus for
+// the boot ROM (the BOOTSEL request, with --bootrom model).
+bool serve_firmware(const Options& options, int connection, uint32_t build_id) {
   sockaddr_in address{};
   socklen_t length = sizeof address;
   ::getsockname(connection, reinterpret_cast<sockaddr*>(&address), &length);
@@ -195,13 +222,69 @@ int serve_usbredir(const Options& options, int port) {
   fw::usb::usbd_init(usb);
 
   // usb_bulk until the host speaks on the HID interface: usb_link switches the session's link.
-  const fw::SessionIdentity identity = fw::board_session_identity(emulator::kTargetName, RADBAKE_BUILD_ID,
-                                                                  protocol::LinkKind::usb_bulk, boot_session(options.session));
+  const fw::SessionIdentity identity = fw::board_session_identity(emulator::kTargetName, build_id, protocol::LinkKind::usb_bulk,
+                                                                  boot_session(options.session));
   const fw::SessionMemory memory = g_memory.memory(options.profile.arena_bytes, options.profile.max_payload);
+  g_usb_link = {};
   fw::session_init(g_session, identity, memory, emulator::usb_link_writer(g_usb_link));
   emulator::UsbRedirPort usb_port{g_usb_link, connection};
-  while (!usb_port.unplugged) fw::board_loop_turn(g_session, usb_port);
-  return 0;
+  emulator::g_bootsel = {options.bootrom, false};
+  while (!usb_port.unplugged && !emulator::g_bootsel.asked) fw::board_loop_turn(g_session, usb_port);
+  // The request's status stage is queued: out with it (a second at most), then off the bus.
+  for (int k = 0; k < 100 && !usb_port.unplugged && (emulator::usbredir_poll_events() & POLLOUT) != 0; ++k) {
+    pollfd p{connection, POLLOUT, 0};
+    ::poll(&p, 1, 10);
+    if (!emulator::usbredir_service()) usb_port.unplugged = true;
+  }
+  emulator::usbredir_detach();  // closes the connection
+  return !usb_port.unplugged;
+}
+
+// The serial number as the firmware's descriptors spell the unique id (hex, upper case), so
+// the boot ROM and the firmware are one board to the host.
+std::string usb_serial() {
+  std::string out;
+  char two[3];
+  for (uint8_t b : g_usb_id) std::snprintf(two, sizeof two, "%02X", b), out += two;
+  return out;
+}
+
+int serve_usbredir(const Options& options, int port) {
+  int connection = accept_one(port, "usbredir");
+  sockaddr_in address{};
+  socklen_t length = sizeof address;
+  ::getsockname(connection, reinterpret_cast<sockaddr*>(&address), &length);
+  port = ntohs(address.sin_port);  // the one taken, when any free one was asked for
+  uint32_t build_id = RADBAKE_BUILD_ID;
+  std::vector<uint8_t> rom_flash;  // the boot ROM model's flash, kept across its sessions
+  std::optional<int> vanish_after = options.vanish_after_writes;
+  for (;;) {  // each pass: the firmware until BOOTSEL, the boot ROM until it boots an image
+    if (!serve_firmware(options, connection, build_id)) return 0;
+    for (;;) {  // the boot ROM, once per time it is plugged in
+      connection = accept_one(port, "usbredir (boot ROM)");
+      flash::PicobootModel model;
+      if (!rom_flash.empty()) model.flash = std::move(rom_flash);
+      model.vanish_after_writes = vanish_after;
+      vanish_after.reset();  // one board, one fault
+      const emulator::BootromExit exit = emulator::serve_bootrom(connection, model, usb_serial());
+      ::close(connection);
+      rom_flash = std::move(model.flash);
+      if (exit == emulator::BootromExit::unplugged) return 0;
+      if (exit == emulator::BootromExit::vanished) {
+        std::fprintf(stderr, "radbake-emulator: boot ROM: left the bus after %zu commands; plugged back in BOOTSEL\n",
+                     model.commands.size());
+        continue;
+      }
+      // Rebooted: the image's build id, or BOOTSEL again when the flash holds no radbake image.
+      if (const auto id = flash::find_build_id(rom_flash)) {
+        std::fprintf(stderr, "radbake-emulator: boot ROM: rebooted into the flashed image, build %08x\n", *id);
+        build_id = *id;
+        break;
+      }
+      std::fprintf(stderr, "radbake-emulator: boot ROM: rebooted, but the flash holds no radbake image: BOOTSEL again\n");
+    }
+    connection = accept_one(port, "usbredir (firmware)");
+  }
 }
 
 }  // namespace

@@ -24,6 +24,8 @@ void write_to_host(void* context, const uint8_t* bytes, size_t length) {
 
 }  // namespace
 
+BootselRequest g_bootsel;
+
 fw::LinkWriter usb_link_writer(UsbLink& link) { return {&link, write_to_host}; }
 
 size_t UsbRedirPort::read(fw::Session& session, uint8_t* bytes, size_t capacity) {
@@ -56,16 +58,27 @@ void UsbRedirPort::turn_done(fw::Session&) {
 }  // namespace radbake::emulator
 
 // The reset interface's board hook (firmware/usb/reset_interface.h) on the emulator: it has no
-// boot ROM to reboot into and no flash to boot from, so it says what was asked on stderr and
-// carries on as it was (the request has been acknowledged; the session and the link are kept).
-// The host then waits in vain for 2e8a:0003 and its `radbake flash` times out, naming the wait.
+// flash to boot, so a plain reboot is only said on stderr. A reboot into BOOTSEL, when the board
+// was given a boot ROM (g_bootsel), is marked for the board's main, which leaves the bus once
+// the request's status stage is out; without one, the board says so and carries on as it was
+// (the request has been acknowledged; the session and the link are kept), and the host's
+// `radbake flash` waits in vain for 2e8a:0003 and times out, naming the wait.
 // Here rather than in a file of its own: this object is linked wherever the stack is (a static
 // library's lone hook would come after the stack's library asked for it, and not be found).
 void radbake::fw::board_reboot(bool to_bootsel, uint8_t disable_mask) {
-  if (to_bootsel)
+  using radbake::emulator::g_bootsel;
+  if (to_bootsel && g_bootsel.has_bootrom) {
+    fprintf(stderr,
+            "radbake-emulator: reset interface: reboot into BOOTSEL asked (interfaces mask 0x%02x): leaving the bus "
+            "to become the boot ROM\n",
+            disable_mask);
+    g_bootsel.asked = true;
+  } else if (to_bootsel) {
     fprintf(stderr,
             "radbake-emulator: reset interface: reboot into BOOTSEL asked (interfaces mask 0x%02x); an emulator has no boot "
             "ROM, carrying on\n",
             disable_mask);
-  else fprintf(stderr, "radbake-emulator: reset interface: reboot asked; an emulator has no flash to boot, carrying on\n");
+  } else {
+    fprintf(stderr, "radbake-emulator: reset interface: reboot asked; an emulator has no flash to boot, carrying on\n");
+  }
 }

@@ -38,4 +38,13 @@ struct UsbRedirPort {
   void turn_done(fw::Session& session);
 };
 
+// The reset interface's BOOTSEL request as the emulator takes it (board_reboot, usb_link.cpp).
+// Without a boot ROM it is only logged; with one (radbake-emulator --bootrom model) `asked` is set
+// and the board's main leaves the bus and serves the boot ROM (bootrom_usbredir.h).
+struct BootselRequest {
+  bool has_bootrom = false;
+  bool asked = false;
+};
+extern BootselRequest g_bootsel;
+
 }  // namespace radbake::emulator

@@ -1,8 +1,9 @@
-# The emulator's usb-redir controller driver against a usb-redir guest parser in the same process.
+# The emulator's usb-redir controller driver, and its boot ROM device, against a usb-redir guest
+# parser in the same process.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(usbredirparser REQUIRED IMPORTED_TARGET libusbredirparser-0.5)
 # The test speaks the host's HID report framing (radbake_transport).
-radbake_test_binary(usbredir SOURCES guest.cpp usbredir_dcd_test.cpp
+radbake_test_binary(usbredir SOURCES guest.cpp usbredir_dcd_test.cpp bootrom_usbredir_test.cpp
                     LINKS radbake_emulator_usb radbake_transport PkgConfig::usbredirparser)
 
 # The guest harness's tool that halts endpoints the way any host may, so the bake after it must
@@ -15,7 +16,9 @@ radbake_warnings(radbake-endpoint-halt)
 # End to end: a Linux guest under qemu-system-x86_64 enumerates the emulator's USB device over
 # usb-redir; `radbake devices` inside it handshakes over usb and hid, and bakes through each match
 # the direct link bit for bit; a bake with both bulk endpoints halted clears them and matches;
-# `radbake flash` sends the reset request and names the timeout (no boot ROM to become); a
+# `radbake flash` against the emulator's boot ROM fails naming a device that vanished mid-write,
+# then writes, verifies and reboots it into the image's build id, and against an emulator with
+# no boot ROM names the timeout; a
 # bake over usb and one over hid, unplugged mid-bake, fail naming the device; re-plugged, a bake
 # matches again (scripts/usb-guest-test; about 55-65 s under TCG on two busy cores). Only where QEMU, a kernel and busybox are installed, and not in sanitizer builds, whose
 # tools would run under ASan inside the emulated CPU (the release run covers the path).

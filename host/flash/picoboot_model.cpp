@@ -2,7 +2,7 @@
 
 #include <algorithm>
 
-namespace radbake::flash::test {
+namespace radbake::flash {
 namespace {
 
 using picoboot::CommandId;
@@ -160,4 +160,4 @@ LinkResult PicobootModel::interface_reset() {
   return LinkResult::ok;
 }
 
-}  // namespace radbake::flash::test
+}  // namespace radbake::flash

@@ -4,6 +4,9 @@
 // as NOR flash behaves (erase sets 0xFF, programming can only clear bits), stalls a refused
 // command until INTERFACE_RESET and answers GET_COMMAND_STATUS. Faults to inject: a byte that
 // programs wrong, a device that leaves the bus after some writes, an address range it refuses.
+// Two users: tests/flash drives it directly as the client's link, and the emulator board serves it
+// over usb-redir as the boot ROM's USB device (boards/emulator/bootrom_usbredir.h), so one model
+// stands behind both the unit tests and `radbake flash` in the Linux guest.
 #pragma once
 
 #include <array>
@@ -15,7 +18,7 @@
 #include "flash/picoboot_commands.h"
 #include "flash/picoboot_link.h"
 
-namespace radbake::flash::test {
+namespace radbake::flash {
 
 class PicobootModel : public PicobootLink {
  public:
@@ -27,6 +30,9 @@ class PicobootModel : public PicobootLink {
   LinkResult bulk_in(std::span<std::uint8_t> into, std::size_t& received) override;
   std::optional<std::array<std::uint8_t, picoboot::kStatusBytes>> command_status() override;
   LinkResult interface_reset() override;
+  // The bytes a READ's data phase still has to send (0 outside one): a USB device sends them as
+  // one transfer of several packets, where bulk_in hands out one packet per call.
+  std::size_t in_data_left() const { return phase_ == Phase::data_in ? length_ - data_.size() : 0; }
 
   // State, as a test reads it.
   std::vector<std::uint8_t> flash;
@@ -56,4 +62,4 @@ class PicobootModel : public PicobootLink {
   int writes_done_ = 0;
 };
 
-}  // namespace radbake::flash::test
+}  // namespace radbake::flash
