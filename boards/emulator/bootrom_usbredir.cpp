@@ -199,7 +199,8 @@ bool serve_in(Rom& rom) {
 void on_bulk(void* priv, std::uint64_t id, usb_redir_bulk_packet_header* h, std::uint8_t* data, int data_length) {
   Rom& rom = rom_of(priv);
   const std::uint32_t length = h->length | std::uint32_t{h->length_high} << 16;
-  if (h->endpoint == kEpIn && data_length == 0) {
+  // An IN request for more than the whole flash is no READ's: refused rather than allocated.
+  if (h->endpoint == kEpIn && data_length == 0 && length <= PicobootModel::kFlashBytes) {
     rom.pending_in.push_back({id, length});
   } else if (h->endpoint == kEpOut && static_cast<std::uint32_t>(data_length) == length) {
     const LinkResult r = rom.model.bulk_out(std::span<const std::uint8_t>(data, length));

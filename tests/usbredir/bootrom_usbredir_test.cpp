@@ -119,6 +119,8 @@ TEST_F(BootromDevice, IsAnnouncedAsTheBootRomWithItsPicobootInterfaceAndDescript
   for (char c : std::string(kSerial)) expected.insert(expected.end(), {static_cast<std::uint8_t>(c), 0});
   EXPECT_EQ(serial.data, expected);
   EXPECT_EQ(control(0x80, 6, 7 << 8, 0, 10).status, usb_redir_stall) << "no such descriptor: a stall";
+  EXPECT_EQ(data(guest->bulk_in(kIn, 3u << 20)).status, usb_redir_inval) << "an IN request larger than the flash";
+  EXPECT_EQ(data(guest->bulk_in(0x81, 64)).status, usb_redir_inval) << "no such endpoint";
   EXPECT_EQ(finish(), BootromExit::unplugged);
 }
 
