@@ -293,6 +293,7 @@ int main(int argc, char** argv) {
   ::signal(SIGPIPE, SIG_IGN);
   const Options options = parse(argc, argv);
   if (options.link.rfind("usbredir:", 0) == 0) return serve_usbredir(options, std::atoi(options.link.c_str() + 9));
+  if (options.bootrom || options.vanish_after_writes) usage("--bootrom and --bootrom-vanish-after need --link usbredir:PORT");
   Link link = open_link(options.link);
 
   const fw::SessionIdentity identity = fw::board_session_identity(
