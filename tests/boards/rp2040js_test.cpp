@@ -2,6 +2,7 @@
 // from boot stage 2, enumerates as the project's device with the flash id as its serial, bakes
 // the Cornell box at draft over its bulk interface bit-identically to the emulator, bakes over HID,
 // and keeps one session when the host moves between the two, as the emulator's USB board does.
+// Its reset interface's BOOTSEL request reaches the boot ROM's reset_usb_boot.
 // Also the two faults the first run found: the vector table (all 32 IRQ slots), and rp2040js's
 // WFI with PRIMASK set, which the harness patches (and which is still there without the patch).
 // Skipped, saying why, only when node, rp2040js or the image is missing (failed under scripts/test).
@@ -91,6 +92,27 @@ TEST(Rp2040js, EveryBootHasItsOwnSession) {
     session = link.handshake().session;
   }
   EXPECT_NE(sessions[0], sessions[1]) << "the session id comes from the ring oscillator's random bit";
+}
+
+// The reset interface's BOOTSEL request on the real image, sent as picotool sends it, ends in the
+// boot ROM's reset_usb_boot through the ROM's own function table (the harness's stand-in ROM,
+// tools/rp2040js/rom.mjs), with the host's wValue as the interfaces to disable, no activity pin,
+// and interrupts masked. What the ROM does next (become 2e8a:0003) is not modelled; the emulator's
+// boot ROM model takes that part in the USB guest test.
+TEST(Rp2040js, TheBootselRequestEndsInTheBootRomsResetUsbBootWithTheHostsMask) {
+  SKIP_WITHOUT_HARNESS();
+  for (const char* mask : {"0", "5"}) {
+    const testing::HarnessRun run = testing::run_pico_harness({"--request-bootsel", mask});
+    EXPECT_EQ(run.status, 0) << run.output;
+    const std::string sent = std::string("usb: BOOTSEL request (wValue 0x") + mask + ") sent to interface 2";
+    const std::string called = std::string("rom: reset_usb_boot(gpio_activity_pin_mask 0x0, disable_interface_mask 0x") + mask +
+                               "), interrupts masked\n";
+    const std::size_t at_sent = run.output.find(sent), at_called = run.output.find(called);
+    ASSERT_NE(at_sent, std::string::npos) << run.output;
+    ASSERT_NE(at_called, std::string::npos) << run.output;
+    EXPECT_LT(at_sent, at_called) << run.output;
+    EXPECT_EQ(run.output.find("rom: the image looked up"), std::string::npos) << run.output;
+  }
 }
 
 // The UF2's vector table (0x10000100, after boot2): the 16 system entries and 32 IRQ slots, each

@@ -4,7 +4,7 @@
 // `--target tcp:127.0.0.1:PORT`:
 //
 //   node tools/rp2040js/pico.mjs IMAGE.uf2 [--bulk-port N] [--hid-port N] [--unique-id HEX16]
-//                                          [--no-wfi-patch]
+//                                          [--no-wfi-patch] [--request-bootsel MASK]
 //
 // --unique-id is the flash chip's 64-bit id, which the image reads and makes its USB serial
 // number (default E6614103E7452D2F). The UF2 is programmed into flash, boot stage 2 is run as the
@@ -15,6 +15,18 @@
 //   usb: 1209:0002 release 0x0010 'radbake' 'radbake rp2040-pico' serial E6614103E7452D2F, configuration 1 of 73 bytes, hid report descriptor 25 bytes
 //   bulk: PORT        (the vendor interface's bulk endpoints)
 //   hid: PORT         (the HID interface's reports, unframed)
+//
+// --request-bootsel MASK: once enumerated, send the reset interface's BOOTSEL request (wValue MASK,
+// 0..127: the boot ROM interfaces to disable) as picotool does. The image calls the boot ROM's
+// reset_usb_boot, which the harness's stand-in ROM (rom.mjs) reports, and the harness stops:
+//
+//   usb: BOOTSEL request (wValue 0xMASK) sent to interface N
+//   rom: reset_usb_boot(gpio_activity_pin_mask 0x0, disable_interface_mask 0xMASK), interrupts masked
+//
+// That the image reboots only after the request's status stage cannot be seen here: rp2040js
+// completes an IN buffer (the status stage's zero-length packet) as soon as the image arms it and
+// hands it to the host 10 µs later, so the ROM is called before the host "sees" the status. The
+// stack's own tests (ResetInterface.*) check that order.
 //
 // Both ports serve the one running chip, so a host may move between them in one session. Ports
 // of 0 (the default) take any free port, so two harnesses never race for one. It runs until
@@ -28,18 +40,19 @@ import { RP2040 } from 'rp2040js';
 import { bridgeInterfaces } from './interfaces.mjs';
 import { bootFromFlash } from './boot.mjs';
 import { patchWfiWithPrimask, supplyFlashUniqueId, supplyRoscRandomBit } from './chip.mjs';
+import { installRomFunctions } from './rom.mjs';
 import { loadUf2 } from './uf2.mjs';
 import { UsbHost } from './usb-host.mjs';
 
 function usage(why) {
   process.stderr.write(
-    `pico.mjs: ${why}\nusage: node pico.mjs IMAGE.uf2 [--bulk-port N] [--hid-port N] [--unique-id HEX16] [--no-wfi-patch]\n`,
+    `pico.mjs: ${why}\nusage: node pico.mjs IMAGE.uf2 [--bulk-port N] [--hid-port N] [--unique-id HEX16] [--no-wfi-patch] [--request-bootsel MASK]\n`,
   );
   process.exit(2);
 }
 
 function parseArgs(argv) {
-  const o = { image: null, bulkPort: 0, hidPort: 0, uniqueId: 'E6614103E7452D2F', wfiPatch: true };
+  const o = { image: null, bulkPort: 0, hidPort: 0, uniqueId: 'E6614103E7452D2F', wfiPatch: true, bootsel: null };
   for (let k = 0; k < argv.length; ++k) {
     const arg = argv[k];
     const value = () => (k + 1 < argv.length ? argv[++k] : usage(`missing value after ${arg}`));
@@ -54,6 +67,10 @@ function parseArgs(argv) {
       o.uniqueId = value();
       if (!/^[0-9A-Fa-f]{16}$/.test(o.uniqueId)) usage('--unique-id must be 16 hex digits (the flash id is 8 bytes)');
     } else if (arg === '--no-wfi-patch') o.wfiPatch = false;
+    else if (arg === '--request-bootsel') {
+      o.bootsel = Number(value());
+      if (!Number.isInteger(o.bootsel) || o.bootsel < 0 || o.bootsel > 127) usage('--request-bootsel must be 0..127 (wValue\'s low 7 bits)');
+    }
     else if (arg.startsWith('--')) usage(`unknown option ${arg}`);
     else if (o.image === null) o.image = arg;
     else usage(`unexpected argument ${arg}`);
@@ -97,6 +114,19 @@ const core = rp2040.core;
 if (o.wfiPatch) patchWfiWithPrimask(core);
 supplyFlashUniqueId(rp2040, Uint8Array.from(o.uniqueId.match(/../g), (h) => parseInt(h, 16)));
 supplyRoscRandomBit(rp2040);
+const hex = (n, digits = 1) => n.toString(16).padStart(digits, '0');
+installRomFunctions(rp2040, {
+  onResetUsbBoot({ gpioActivityPinMask, disableInterfaceMask, interruptsMasked }) {
+    process.stderr.write(
+      `rom: reset_usb_boot(gpio_activity_pin_mask 0x${hex(gpioActivityPinMask)}, disable_interface_mask ` +
+        `0x${hex(disableInterfaceMask)}), interrupts ${interruptsMasked ? 'masked' : 'NOT masked'}\n`,
+    );
+    stop(); // the real ROM now resets the chip into its USB boot device, which is not modelled
+  },
+  onUnknown(code) {
+    process.stderr.write(`rom: the image looked up '${code}', which the stand-in table does not have\n`);
+  },
+});
 
 const enter = core.exceptionEntry;
 core.exceptionEntry = function (number) {
@@ -159,13 +189,17 @@ async function attach() {
     const found = await host.enumerate();
     const { ports, bridges: b } = await bridgeInterfaces(host, found, o, kick);
     bridges.push(...b);
-    const hex = (n, digits) => n.toString(16).padStart(digits, '0');
     process.stderr.write(
       `usb: ${hex(found.vid, 4)}:${hex(found.pid, 4)} release 0x${hex(found.release, 4)} '${found.manufacturer}' ` +
         `'${found.product}' serial ${found.serial}, configuration ${found.configurationValue} of ` +
         `${found.configurationBytes} bytes, hid report descriptor ${found.hidReportBytes} bytes\n` +
         `bulk: ${ports.bulk}\nhid: ${ports.hid}\n`,
     );
+    if (o.bootsel !== null) {
+      const { number, transfer } = host.requestBootsel(found, o.bootsel);
+      process.stderr.write(`usb: BOOTSEL request (wValue 0x${hex(o.bootsel)}) sent to interface ${number}\n`);
+      await transfer; // a stall or no answer throws; the ROM call usually ends the harness first
+    }
   } catch (e) {
     process.stderr.write(`pico.mjs: ${e.message}\n`);
     process.exit(1);

@@ -126,7 +126,7 @@ function parseConfiguration(bytes) {
   for (let at = 0; at + 2 <= bytes.length && bytes[at] >= 2; at += bytes[at]) {
     const type = bytes[at + 1];
     if (type === kDescriptor.interface)
-      interfaces.push({ number: bytes[at + 2], klass: bytes[at + 5], endpoints: [] });
+      interfaces.push({ number: bytes[at + 2], klass: bytes[at + 5], subclass: bytes[at + 6], protocol: bytes[at + 7], endpoints: [] });
     else if (type === kDescriptor.endpoint && interfaces.length)
       interfaces.at(-1).endpoints.push({
         address: bytes[at + 2],
@@ -227,6 +227,16 @@ export class UsbHost {
       interfaces: parsed.interfaces,
       hidReportBytes: hidReport.length,
     };
+  }
+
+  // The reset interface's BOOTSEL request (firmware/usb/reset_interface.h: class 0xFF, subclass 0,
+  // protocol 1; class request 0x01 to the interface, wValue the ROM interfaces to disable), as
+  // picotool sends it. Returns the interface's number and the transfer (which the device's reboot
+  // may end before it resolves); throws naming the interface when there is none.
+  requestBootsel(found, disableMask) {
+    const reset = found.interfaces.find((i) => i.klass === 0xff && i.subclass === 0x00 && i.protocol === 0x01);
+    if (!reset) throw new Error('usb host: the configuration has no reset interface (class ff/00/01)');
+    return { number: reset.number, transfer: this.request(0x21, 0x01, disableMask, reset.number, 0) };
   }
 
   // next(size) gives the packet for an armed OUT buffer of `size` bytes, or null for none yet.
