@@ -119,7 +119,7 @@ extern "C" [[noreturn]] void radbake_board_main() {
   // boot looks alike, which the protocol tolerates but cannot then detect as a reset.
   const fw::SessionIdentity identity = fw::board_session_identity(board::kTargetName, RADBAKE_BUILD_ID, protocol::LinkKind::uart,
                                                                   fw::session_id_from(board::g_boot_parameters.nonce));
-  fw::session_init(g_session, identity, g_memory.memory(), fw::LinkWriter{nullptr, radbake_board_link_write});
+  fw::session_init(g_session, identity, g_memory.memory(board::kWindow), fw::LinkWriter{nullptr, radbake_board_link_write});
 
   UartPort port{counting, Counts{}, g_session.state};
   fw::board_loop_run(g_session, port);

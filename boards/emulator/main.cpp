@@ -29,6 +29,7 @@
 #include "board/board_loop.h"
 #include "session/session.h"
 #include "usb/descriptors.h"
+#include "usb/usb_config.h"
 #include "usb/usbd.h"
 #include "usb_link.h"
 #include "usbredir_dcd.h"
@@ -197,7 +198,9 @@ int serve_usbredir(const Options& options, int port) {
   // usb_bulk until the host speaks on the HID interface: usb_link switches the session's link.
   const fw::SessionIdentity identity = fw::board_session_identity(emulator::kTargetName, RADBAKE_BUILD_ID,
                                                                   protocol::LinkKind::usb_bulk, boot_session(options.session));
-  const fw::SessionMemory memory = g_memory.memory(options.profile.arena_bytes, options.profile.max_payload);
+  // The window: as many answers as the USB stack's send queue holds, as on the Pico.
+  const fw::SessionMemory memory = g_memory.memory(fw::window_for_answer_queue(fw::usb::config::kTxQueueBytes),
+                                                   options.profile.arena_bytes, options.profile.max_payload);
   fw::session_init(g_session, identity, memory, emulator::usb_link_writer(g_usb_link));
   emulator::UsbRedirPort usb_port{g_usb_link, connection};
   while (!usb_port.unplugged) fw::board_loop_turn(g_session, usb_port);
@@ -215,7 +218,10 @@ int main(int argc, char** argv) {
   const fw::SessionIdentity identity = fw::board_session_identity(
       emulator::kTargetName, RADBAKE_BUILD_ID, options.link == "pty" ? protocol::LinkKind::uart : protocol::LinkKind::byte_stream,
       boot_session(options.session));
-  const fw::SessionMemory memory = g_memory.memory(options.profile.arena_bytes, options.profile.max_payload);
+  // The window: the operating system's pipe, pty or socket buffers hold the requests in flight, and
+  // a window's answers (60 bytes each) fit them, so neither side's write blocks the other's.
+  const fw::SessionMemory memory = g_memory.memory(protocol::kMaxWindow, options.profile.arena_bytes,
+                                                   options.profile.max_payload);
   fw::session_init(g_session, identity, memory, fw::LinkWriter{&link, write_all});
 
   StreamPort port{link.in};

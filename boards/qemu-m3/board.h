@@ -19,6 +19,11 @@ inline constexpr const char* kTargetName = "qemu-m3";
 // 64 KiB of RAM: 56 KiB of arena, three frame buffers of about 1 KiB, the session, the stack
 // (linker script) and the boot parameters.
 inline constexpr size_t kArenaBytes = 56 * 1024;
+// The window (HELLO_REPLY): QEMU's UART chardev hands the guest a byte only when the UART can take
+// it, so requests in flight wait in QEMU, never overrun, and the answers are written as they are
+// made: the window costs this board no RAM (the same on its 64 KiB). Eight runs in flight
+// keep the UART busy through a round trip (scripts/bench-window measures it).
+inline constexpr uint8_t kWindow = 8;
 inline constexpr uint16_t kMaxPayload = 1024;
 
 }  // namespace radbake::board

@@ -18,6 +18,7 @@
 #include "radbake/build_id_record.h"
 #include "session/session.h"
 #include "usb/hid_class.h"
+#include "usb/usb_config.h"
 #include "usb/usbd.h"
 #include "usb/vendor_class.h"
 
@@ -81,7 +82,8 @@ extern "C" [[noreturn]] void radbake_board_main() {
   fw::session_init(
       g_session,
       fw::board_session_identity(board::kTargetName, RADBAKE_BUILD_ID, g_link, fw::session_id_from(board::random_word())),
-      g_memory.memory(), fw::LinkWriter{nullptr, radbake_board_link_write});
+      g_memory.memory(fw::window_for_answer_queue(fw::usb::config::kTxQueueBytes)),
+      fw::LinkWriter{nullptr, radbake_board_link_write});
 
   fw::usb::usbd_init(kUsbIdentity);
 

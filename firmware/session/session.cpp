@@ -74,6 +74,7 @@ void send_hello(Session& s, uint16_t sequence) {
   m.max_payload = s.memory.max_payload;
   m.link = s.identity.link;
   m.session = s.identity.session;
+  m.window = s.memory.window < 1 ? 1 : (s.memory.window > protocol::kMaxWindow ? protocol::kMaxWindow : s.memory.window);
   const size_t n = protocol::encode(m, s.payload, sizeof s.payload);
   send(s, MessageType::hello_reply, sequence, 0, s.payload, n);
 }
@@ -138,16 +139,18 @@ void on_patches(Session& s, const protocol::Frame& f) {
 }
 
 // Expands a run into `column` at the run's offset, dense or zero runs (decode has checked that
-// its records cover exactly count entries), checking every factor ≤ 1. A refused run may leave
-// entries past the column's received ones written, which nothing reads before they are sent again.
-bool store_run(const protocol::ColumnRun& run, const uint8_t* body, size_t body_bytes, uint16_t* column) {
+// its records cover exactly count entries), checking every factor ≤ 1. Its first `skip` entries
+// (those the column already holds: a run overlapping them, in the window) are checked, not
+// written, so held entries never change. A refused run may leave entries past the column's
+// received ones written, which nothing reads before they are sent again.
+bool store_run(const protocol::ColumnRun& run, const uint8_t* body, size_t body_bytes, uint16_t* column, uint32_t skip = 0) {
   const uint32_t one = run.shift >= 16 ? 0xFFFFu : 1u << run.shift;
   uint16_t* out = column + run.offset;
   if (!run.zero_runs) {
     for (uint16_t k = 0; k < run.count; ++k) {
       const uint16_t m = protocol::load_u16(body + 2u * k);
       if (m > one) return false;
-      out[k] = m;
+      if (k >= skip) out[k] = m;
     }
     return true;
   }
@@ -155,11 +158,12 @@ bool store_run(const protocol::ColumnRun& run, const uint8_t* body, size_t body_
   protocol::ZeroRunRecord record{};
   uint32_t k = 0;
   while (records.next(&record)) {  // at most count entries in all, the reader's guarantee
-    for (uint8_t z = 0; z < record.zeros; ++z) out[k++] = 0;
-    for (uint8_t l = 0; l < record.literal_count; ++l) {
+    for (uint8_t z = 0; z < record.zeros; ++z, ++k)
+      if (k >= skip) out[k] = 0;
+    for (uint8_t l = 0; l < record.literal_count; ++l, ++k) {
       const uint16_t m = protocol::load_u16(record.literals + 2u * l);
       if (m > one) return false;
-      out[k++] = m;
+      if (k >= skip) out[k] = m;
     }
   }
   return records.complete();
@@ -194,7 +198,9 @@ void on_resident_column(Session& s, const protocol::Frame& f, const protocol::Co
 }
 
 // Streaming: the next shooter's column or the one after it, each in runs in order. Answered with
-// STATUS; once the next column is complete the shot is pending and session_poll takes it.
+// STATUS, whose counts acknowledge what the target holds (the window, protocol/messages.h): a run
+// that starts at or before them is stored past them, one that cannot be used now is answered and
+// not stored. Once the next column is complete the shot is pending and session_poll takes it.
 void on_streaming_column(Session& s, const protocol::Frame& f, const protocol::ColumnRun& run) {
   // A column sent ahead of need can cross the shot that ends the solve: not an error, and nothing
   // to store; the STATUS says it is done.
@@ -204,15 +210,18 @@ void on_streaming_column(Session& s, const protocol::Frame& f, const protocol::C
   uint8_t slot = 2;
   for (uint8_t k = 0; k < 2; ++k)
     if (s.slots[k].column == run.column) slot = k;
-  if (slot == 2) return send_error(s, f.header.sequence, ErrorCode::out_of_order, run.column, s.solver.next_shooter);
+  // A column not scheduled (in flight across the shot that took it, or ahead of a change of
+  // shooter), or a run past what the column holds (one before it was lost): STATUS says where to go on.
+  if (slot == 2) return send_status(s, f.header.sequence);
   Session::Slot& target = s.slots[slot];
-  if (run.offset != target.received)
-    return send_error(s, f.header.sequence, ErrorCode::out_of_order, run.offset, target.received);
-  if (run.offset != 0 && run.shift != target.shift) return send_error(s, f.header.sequence, ErrorCode::bad_column, run.column);
-  if (!store_run(run, run_body(f), run_body_bytes(f), slot_data(s, slot)))
+  if (run.offset > target.received) return send_status(s, f.header.sequence);
+  if (target.received > 0 && run.shift != target.shift)
+    return send_error(s, f.header.sequence, ErrorCode::bad_column, run.column);
+  if (!store_run(run, run_body(f), run_body_bytes(f), slot_data(s, slot), target.received - run.offset))
     return send_error(s, f.header.sequence, ErrorCode::bad_column, run.column);
   target.shift = run.shift;
-  target.received = static_cast<uint16_t>(run.offset + run.count);
+  const uint16_t end = static_cast<uint16_t>(run.offset + run.count);  // on_column checked: at most patch_count
+  if (end > target.received) target.received = end;
   if (slot == s.next_slot && target.received == s.patch_count) s.state = TargetState::solving;
   send_status(s, f.header.sequence);
 }

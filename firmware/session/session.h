@@ -7,7 +7,8 @@
 // Memory, all from the board: the arena holds the solver's arrays, then (resident) the quantised
 // matrix, n² mantissas and n shifts, or (streaming) two column slots: the next shooter's and the
 // one after it, so the host can send a column while the target shoots. The frame buffers are
-// sized for the board's largest payload.
+// sized for the board's largest payload. The window (protocol/messages.h) costs the session no
+// memory: it keeps no frame out of order, so what bounds it is the board's link (`window`).
 #pragma once
 
 #include <stddef.h>
@@ -39,7 +40,17 @@ struct SessionMemory {
   uint8_t* scratch;  // max_payload + kFrameOverhead: an answer before stuffing
   uint8_t* answer;   // frame_wire_bytes(max_payload): the last answer, kept for retransmission
   uint16_t max_payload;
+  // Streaming COLUMN requests the board's link holds in flight, with their answers, without losing
+  // any while the session works (HELLO_REPLY's window; 0 reads as 1, stop-and-wait).
+  uint8_t window = 1;
 };
+
+// The window of a board whose answers wait in a send queue of `queue_bytes` that drops what does
+// not fit (the USB stack's): as many STATUS answers as it holds, at most kMaxWindow.
+constexpr uint8_t window_for_answer_queue(size_t queue_bytes) {
+  const size_t answers = queue_bytes / protocol::frame_wire_bytes(protocol::kStatusReplyBytes);
+  return static_cast<uint8_t>(answers < 1 ? 1 : (answers > protocol::kMaxWindow ? protocol::kMaxWindow : answers));
+}
 
 // The static memory a board gives its session: the board chooses the arena and the largest
 // payload, the session's rules above size the three frame buffers. A board declares one of these at
@@ -52,8 +63,8 @@ struct SessionStorage {
   uint8_t answer[protocol::frame_wire_bytes(MaxPayload)];
 
   // All of it, or (the emulator's profiles) a smaller arena and payload inside it.
-  SessionMemory memory(size_t arena_bytes = ArenaBytes, uint16_t max_payload = MaxPayload) {
-    return {arena, arena_bytes, receive, scratch, answer, max_payload};
+  SessionMemory memory(uint8_t window, size_t arena_bytes = ArenaBytes, uint16_t max_payload = MaxPayload) {
+    return {arena, arena_bytes, receive, scratch, answer, max_payload, window};
   }
 };
 

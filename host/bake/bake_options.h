@@ -25,6 +25,9 @@ struct BakeOptions {
   // target only (bake/target_connection.h). Its QEMU ends after the solve to complete the counts,
   // so a kept Baker does not keep a counting target for the next bake.
   bool count_instructions = false;
+  // The most streaming COLUMN requests in flight (the board may allow fewer); the solve does not
+  // depend on it, so it is no part of any stage's identity.
+  std::uint8_t window = protocol::kMaxWindow;
   Quality quality = Quality::normal;
   // Overrides of the preset; unset means the preset's value.
   std::optional<double> patch_size;  // scene units

@@ -65,7 +65,7 @@ Baker::~Baker() = default;
 
 BakeResult Baker::bake(const BakeOptions& o) {
   // A target that cannot do what is asked fails before the expensive stages.
-  check_target_choice({o.target, o.emulator_args, o.count_instructions});
+  check_target_choice({o.target, o.emulator_args, o.count_instructions, o.window});
   BakeResult result;
   BakeContext ctx{o, result.report, result.warnings, resident_, {}, {}};
   result.report.quality = to_string(o.quality);

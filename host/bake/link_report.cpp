@@ -36,6 +36,8 @@ LinkReport link_report(const LinkStats& before, const LinkStats& after) {
   r.frames_received = after.frames_received - before.frames_received;
   r.retransmits = after.retransmits - before.retransmits;
   r.timeouts = after.timeouts - before.timeouts;
+  r.window = after.window;
+  r.most_in_flight = after.most_in_flight;
   r.requests = after.requests - before.requests;
   r.seconds = after.seconds - before.seconds;
   r.projected = project_link(r.bytes_sent + r.bytes_received, r.requests);

@@ -31,13 +31,15 @@ struct LinkReport {
   std::uint64_t bytes_received = 0;
   std::uint64_t frames_sent = 0, frames_received = 0;
   std::uint64_t retransmits = 0, timeouts = 0;
-  std::uint64_t requests = 0;  // round trips when nothing is lost
-  double seconds = 0;          // measured: wall time in the requests, the target's work included
-  LinkProjection projected;    // the same bytes and requests over a board's USB
+  std::uint64_t window = 1;          // streaming COLUMN requests in flight at most, as negotiated (protocol/messages.h)
+  std::uint64_t most_in_flight = 0;  // the most that were, since the link's handshake
+  std::uint64_t requests = 0;        // round trips when nothing is lost (fewer with a window)
+  double seconds = 0;                // measured: wall time in the requests, the target's work included
+  LinkProjection projected;          // the same bytes and requests over a board's USB
 };
 // Its fields are report.json's keys: one list for writing and reading back.
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(LinkReport, bytes_sent, bytes_sent_by_request, bytes_received, frames_sent, frames_received,
-                                   retransmits, timeouts, requests, seconds, projected)
+                                   retransmits, timeouts, window, most_in_flight, requests, seconds, projected)
 
 LinkReport link_report(const LinkStats& before, const LinkStats& after);
 

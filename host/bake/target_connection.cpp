@@ -30,6 +30,7 @@ TargetConnection::TargetConnection(const TargetChoice& choice) : spec_(choice.sp
   check_target_choice(choice);
   const TargetSpec spec = parse_target(choice.spec);
   LinkOptions link_options;
+  link_options.window = choice.window;
   if (std::holds_alternative<EmulatorTarget>(spec)) {
     transport_ = std::make_unique<EmulatorTransport>(choice.emulator_args);
   } else if (const auto* qemu = std::get_if<QemuTarget>(&spec)) {

@@ -25,8 +25,9 @@ namespace radbake::bake {
 
 struct TargetChoice {
   std::string spec = "emulator";
-  std::vector<std::string> emulator_args;  // e.g. {"--profile", "16k"}
-  bool count_instructions = false;         // only a qemu: target can
+  std::vector<std::string> emulator_args;      // e.g. {"--profile", "16k"}
+  bool count_instructions = false;             // only a qemu: target can
+  std::uint8_t window = protocol::kMaxWindow;  // LinkOptions::window
 };
 
 // Throws std::invalid_argument for a bad spec, and for counting asked of a target that cannot

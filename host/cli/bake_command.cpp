@@ -20,6 +20,7 @@ struct BakeCommandOptions {
   std::string quality = "normal";
   std::string mode = "auto";
   std::string profile;
+  int window = protocol::kMaxWindow;  // read as a number (CLI11 reads a uint8_t as a character)
   std::string cache_dir;
   bool no_cache = false;
   bool json = false;
@@ -58,6 +59,7 @@ int run_bake(BakeCommandOptions& o) {
   o.bake.quality = bake::parse_quality(o.quality);
   o.bake.mode = parse_mode(o.mode);
   if (!o.profile.empty()) o.bake.emulator_args = {"--profile", o.profile};
+  o.bake.window = static_cast<std::uint8_t>(o.window);  // 1..32, checked by the option
   o.bake.cache_dir = o.cache_dir;
   o.bake.use_cache = !o.no_cache;
   std::map<std::string, std::unique_ptr<Progress>> bars;
@@ -89,6 +91,10 @@ void add_bake_command(CLI::App& app) {
                   "usb[:VID:PID[:SERIAL]] or hid[:VID:PID[:SERIAL]]");
   cmd->add_flag("--count-instructions", o->bake.count_instructions,
                 "Count the instructions the target runs in the solve (QEMU -icount) into report.json; needs a qemu: target");
+  cmd->add_option("--window", o->window,
+                  "The most form-factor requests in flight while streaming, 1 (stop-and-wait) to 32 (default); the board may "
+                  "allow fewer, and the result does not depend on it")
+      ->check(CLI::Range(1, 32));
   cmd->add_option("--emulator-profile", o->profile, "The emulator's memory: 16k, 64k or 264k (default)")
       ->check(CLI::IsMember({"16k", "64k", "264k"}));
   cmd->add_option("--mode", o->mode, "auto (default), resident or streaming")

@@ -7,6 +7,7 @@
 #include <thread>
 
 #include "radbake/protocol/wire.h"
+#include "target/column_window.h"
 #include "session/session.h"
 
 namespace radbake {
@@ -22,18 +23,6 @@ std::vector<std::uint8_t> payload_of(const Message& m) {
   std::vector<std::uint8_t> out(64);
   out.resize(protocol::encode(m, out.data(), out.size()));
   return out;
-}
-
-// A STATUS_REPLY for a scene of n patches: the columns it asks for are the scene's.
-protocol::StatusReply status_of(const Answer& a, std::uint16_t n) {
-  protocol::StatusReply s{};
-  if (a.type != MessageType::status_reply || !protocol::decode(a.payload.data(), a.payload.size(), &s))
-    throw LinkError(std::string("expected STATUS_REPLY, got ") + protocol::message_type_name(a.type));
-  const bool asking = s.state == protocol::TargetState::need_column || s.state == protocol::TargetState::solving;
-  if (asking && (s.shooter >= n || (s.following != protocol::kNoPatch && s.following >= n)))
-    throw LinkError("STATUS_REPLY names shooter " + std::to_string(s.shooter) + ", following " + std::to_string(s.following) +
-                    ", in a scene of " + std::to_string(n) + " patches");
-  return s;
 }
 
 }  // namespace
@@ -185,18 +174,6 @@ std::vector<std::uint8_t> RemoteScene::column_run_payload(std::uint16_t column, 
   return payload;
 }
 
-// Streaming: a run given up on for a smaller one is followed by STATUS, whose counts say what the
-// target holds, so the next run starts where it must.
-protocol::StatusReply RemoteScene::send_column_run(std::uint16_t column, std::uint16_t offset) {
-  std::uint16_t count = 0;
-  try {
-    const std::vector<std::uint8_t> payload = column_run_payload(column, offset, &count);
-    return status_of(link_.request(MessageType::column, payload, payload.size()), scene_->patch_count);
-  } catch (const PayloadShrunk&) {
-    return status_of(link_.request(MessageType::status, {}), scene_->patch_count);
-  }
-}
-
 // Resident: run after run, each starting where the target's count of the column will be.
 void RemoteScene::send_column(std::uint16_t column) {
   std::vector<std::uint16_t> abandoned;  // runs from `offset` given up on since the last answer
@@ -228,19 +205,19 @@ FixedSolveResult RemoteScene::solve(const RemoteSolveOptions& options) {
     if (options.progress) options.progress(status);
   };
   report();
-  // Bounded: every round trip either delivers a run, or the target is shooting (and stops at
-  // max_shots). Streaming follows the target's own account of what it holds, so a lost or
-  // repeated frame never confuses the two sides.
-  while (status.state == protocol::TargetState::need_column || status.state == protocol::TargetState::solving) {
-    if (mode_ == SolveMode::streaming && status.shooter_received < n) {
-      status = send_column_run(status.shooter, status.shooter_received);
-    } else if (mode_ == SolveMode::streaming && status.following != protocol::kNoPatch && status.following_received < n) {
-      ++runs_sent_ahead_;
-      status = send_column_run(status.following, status.following_received);  // ahead of need
-    } else {
-      if (mode_ == SolveMode::resident) std::this_thread::sleep_for(options.poll_interval);
-      status = status_of(link_.request(MessageType::status, {}), n);
-    }
+  if (mode_ == SolveMode::streaming) {
+    // The columns through the window (column_window.h): its answers follow the target's own
+    // account of what it holds, so a lost or repeated frame never confuses the two sides.
+    ColumnWindow window(link_, n, [this](std::uint16_t column, std::uint16_t offset, std::uint16_t* count) {
+      return column_run_payload(column, offset, count);
+    });
+    status = window.drive(status, options.progress);
+    runs_sent_ahead_ += window.runs_sent_ahead();
+  }
+  // Resident: polled until the target stops (at max_shots at the latest).
+  while (status.state == protocol::TargetState::solving) {
+    std::this_thread::sleep_for(options.poll_interval);
+    status = status_of(link_.request(MessageType::status, {}), n);
     report();
   }
   if (status.state != protocol::TargetState::done)

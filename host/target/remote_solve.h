@@ -73,8 +73,7 @@ class RemoteScene {
 
  private:
   void send_patches();
-  void send_column(std::uint16_t column);                                             // resident: the whole column, run by run
-  protocol::StatusReply send_column_run(std::uint16_t column, std::uint16_t offset);  // streaming
+  void send_column(std::uint16_t column);  // resident: the whole column, run by run
   // Runs are built at the link's payload budget, which shrinks while damage persists; a run given
   // up on for a smaller one (PayloadShrunk) may have reached the target all the same.
   std::optional<std::uint16_t> taken_abandoned(const TargetError& e, std::uint16_t at, std::uint16_t column,

@@ -51,6 +51,7 @@ const protocol::HelloReply& TargetLink::handshake() {
     if (c != '\0' && (c < 0x20 || c > 0x7E)) c = '?';
   hello_ = hello;
   session_ = hello.session;
+  stats_.window = std::max<std::uint8_t>(1, std::min(options_.window, hello.window));
   if (budget_.payload() > hello.max_payload || stats_.smallest_payload == 0) {
     budget_.reset(hello.max_payload);  // the target's largest, until damage says otherwise
     stats_.smallest_payload = hello.max_payload;
@@ -80,8 +81,8 @@ Answer TargetLink::request(MessageType type, const std::vector<std::uint8_t>& pa
   return exchange(type, payload, built_for);
 }
 
-Answer TargetLink::exchange(MessageType type, const std::vector<std::uint8_t>& payload, std::size_t built_for) {
-  const std::uint16_t sequence = ++sequence_;
+std::vector<std::uint8_t> TargetLink::framed(MessageType type, const std::vector<std::uint8_t>& payload,
+                                             std::uint16_t sequence) const {
   const protocol::FrameHeader header{static_cast<std::uint8_t>(type), 0, sequence, session_,
                                      static_cast<std::uint16_t>(payload.size())};
   std::vector<std::uint8_t> scratch(payload.size() + protocol::kFrameOverhead);
@@ -91,6 +92,38 @@ Answer TargetLink::exchange(MessageType type, const std::vector<std::uint8_t>& p
   // link loses the frame's own, this one still ends it, rather than the next send.
   wire[n] = 0;
   wire.resize(n + 1);
+  return wire;
+}
+
+TargetLink::Posted TargetLink::post(MessageType type, const std::vector<std::uint8_t>& payload) {
+  const std::uint16_t sequence = ++sequence_;
+  const std::vector<std::uint8_t> wire = framed(type, payload, sequence);
+  try {
+    transport_.write(wire);
+  } catch (const TransportError& e) {
+    throw LinkError(failure(e) + " (sending " + message_type_name(type) + ")");
+  }
+  stats_.bytes_sent += wire.size();
+  stats_.bytes_by_request[type] += wire.size();
+  ++stats_.frames_sent;
+  return {sequence, wire.size()};
+}
+
+void TargetLink::throw_refusal(MessageType type, const Answer& answer) const {
+  protocol::ErrorReply e{};
+  if (!protocol::decode(answer.payload.data(), answer.payload.size(), &e))
+    throw LinkError(transport_.describe() + " answered " + message_type_name(type) + " with a malformed ERROR");
+  if (e.code == protocol::ErrorCode::wrong_session && type != MessageType::hello)
+    throw TargetResetError(transport_.describe() + " has restarted since the handshake (its session is now " +
+                           std::to_string(e.value) + ", was " + std::to_string(session_) + ")");
+  throw TargetError(type, e,
+                    transport_.describe() + " refused " + message_type_name(type) + ": " + protocol::error_code_name(e.code) +
+                        " (detail " + std::to_string(e.detail) + ", value " + std::to_string(e.value) + ")");
+}
+
+Answer TargetLink::exchange(MessageType type, const std::vector<std::uint8_t>& payload, std::size_t built_for) {
+  const std::uint16_t sequence = ++sequence_;
+  const std::vector<std::uint8_t> wire = framed(type, payload, sequence);
 
   Tally tally;
   int damaged_in_row = 0;  // sends in a row whose answer was a refusal or damaged
@@ -129,15 +162,7 @@ Answer TargetLink::exchange(MessageType type, const std::vector<std::uint8_t>& p
         else if (tally.timeouts == 0) budget_.clean();
       }
       if (answer.type != MessageType::error) return answer;
-      protocol::ErrorReply e{};
-      if (!protocol::decode(answer.payload.data(), answer.payload.size(), &e))
-        throw LinkError(transport_.describe() + " answered " + message_type_name(type) + " with a malformed ERROR");
-      if (e.code == protocol::ErrorCode::wrong_session && type != MessageType::hello)
-        throw TargetResetError(transport_.describe() + " has restarted since the handshake (its session is now " +
-                               std::to_string(e.value) + ", was " + std::to_string(session_) + ")");
-      throw TargetError(type, e,
-                        transport_.describe() + " refused " + message_type_name(type) + ": " + protocol::error_code_name(e.code) +
-                            " (detail " + std::to_string(e.detail) + ", value " + std::to_string(e.value) + ")");
+      throw_refusal(type, answer);
     }
     if (outcome.kind == Outcome::timed_out) {
       ++tally.timeouts;
@@ -245,6 +270,35 @@ TargetLink::Outcome TargetLink::await(std::uint16_t sequence, Answer& answer, st
   Outcome outcome;
   bool resend = false;
   for (;;) {
+    Arrival a = collect(deadline, !resend);
+    outcome.heard = outcome.heard || a.heard;
+    switch (a.kind) {
+      case Arrival::frame:
+        if (a.sequence != sequence) {
+          ++stats_.stale_answers;  // an answer to an earlier attempt, or a duplicate
+          continue;
+        }
+        answer = std::move(a.answer);
+        outcome.kind = Outcome::answered;
+        return outcome;
+      case Arrival::refused:
+        outcome.kind = Outcome::refused;
+        outcome.refusal = a.refusal;
+        resend = true;
+        continue;
+      case Arrival::damaged:
+        if (!resend) outcome.kind = Outcome::damaged;
+        resend = true;
+        continue;
+      case Arrival::timed_out: return outcome;  // after a refusal or damage: the bytes read are all fed
+    }
+  }
+}
+
+// The next frame, refusal or damaged frame from the bytes read, reading more until the deadline.
+TargetLink::Arrival TargetLink::collect(std::chrono::steady_clock::time_point deadline, bool wait) {
+  Arrival arrival;
+  for (;;) {
     while (pending_at_ < pending_.size()) {
       const std::uint8_t byte = pending_[pending_at_++];
       ++frame_bytes_;
@@ -252,34 +306,30 @@ TargetLink::Outcome TargetLink::await(std::uint16_t sequence, Answer& answer, st
       const std::size_t frame_bytes = frame_bytes_;
       if (byte == 0) frame_bytes_ = 0;
       if (status == protocol::DecodeStatus::none) continue;
+      arrival.wire_bytes = frame_bytes;
       if (status != protocol::DecodeStatus::frame) {
         ++stats_.corrupt_received;  // a damaged answer: a retransmission will bring it again
         damage_.observe(frame_bytes, true);
-        if (!resend) outcome.kind = Outcome::damaged;
-        resend = true;
-        continue;
+        arrival.kind = Arrival::damaged;
+        return arrival;
       }
       const protocol::Frame& f = decoder_.frame();
       ++stats_.frames_received;
       damage_.observe(frame_bytes, false);
+      arrival.sequence = f.header.sequence;
       if (f.header.flags & protocol::kFlagUnsequenced) {
         ++stats_.refusals;  // the target could not read something we sent
         protocol::ErrorReply e{};
-        outcome.kind = Outcome::refused;
-        outcome.refusal = protocol::decode(f.payload, f.header.length, &e) ? e.code : protocol::ErrorCode::bad_length;
-        resend = true;
-        continue;
+        arrival.kind = Arrival::refused;
+        arrival.refusal = protocol::decode(f.payload, f.header.length, &e) ? e.code : protocol::ErrorCode::bad_length;
+        return arrival;
       }
-      if (f.header.sequence != sequence) {
-        ++stats_.stale_answers;  // an answer to an earlier attempt, or a duplicate
-        continue;
-      }
-      answer.type = static_cast<protocol::MessageType>(f.header.type);
-      answer.payload.assign(f.payload, f.payload + f.header.length);
-      outcome.kind = Outcome::answered;
-      return outcome;
+      arrival.kind = Arrival::frame;
+      arrival.answer.type = static_cast<protocol::MessageType>(f.header.type);
+      arrival.answer.payload.assign(f.payload, f.payload + f.header.length);
+      return arrival;
     }
-    if (resend) return outcome;
+    if (!wait) return arrival;
     throw_if_interrupted();  // a stop signal: a target with no child to kill (serial, USB) stops here too
     const auto now = std::chrono::steady_clock::now();
     if (now >= deadline) {
@@ -291,7 +341,7 @@ TargetLink::Outcome TargetLink::await(std::uint16_t sequence, Answer& answer, st
         continue;
       }
       ++stats_.timeouts;
-      return outcome;
+      return arrival;
     }
     pending_.resize(4096);
     pending_at_ = 0;
@@ -305,7 +355,7 @@ TargetLink::Outcome TargetLink::await(std::uint16_t sequence, Answer& answer, st
     }
     pending_.resize(n);
     stats_.bytes_received += n;
-    if (n > 0) outcome.heard = true;  // the target is there, though what it sent is not (yet) a frame
+    if (n > 0) arrival.heard = true;  // the target is there, though what it sent is not (yet) a frame
   }
 }
 

@@ -1,6 +1,7 @@
 // The host's end of the protocol: one request at a time, each answered by the target (the answer
 // is the acknowledgement), retransmitted on a timeout, a refusal or a damaged answer, with a
-// bounded number of attempts. The wait before a resend follows the measured round trip
+// bounded number of attempts; or, for a streaming solve's columns, several in flight (the window:
+// column_window.h drives it through post() and collect()). The wait before a resend follows the measured round trip
 // (retransmit_timer.h); the payload size for runs follows the damage seen (link_damage.h). When it
 // gives up it says which it met: silence, or answers that were all refused or damaged, with the
 // corruption rate they imply. Counts everything it does, for reports and for the tests.
@@ -62,6 +63,9 @@ struct LinkOptions {
   // The floor under the measured round trip's timeout: above a busy machine's scheduling stalls
   // (two cores, a dozen runnable processes: tens of ms), which would otherwise resend for nothing.
   std::chrono::milliseconds shortest_timeout{50};
+  // The most streaming COLUMN requests this host keeps in flight; the link uses the smaller of
+  // this and the board's window (HELLO_REPLY). 1: stop-and-wait.
+  std::uint8_t window = protocol::kMaxWindow;
 };
 
 struct LinkStats {
@@ -75,6 +79,9 @@ struct LinkStats {
   // wall time spent in them, from the first send to the answer or the failure.
   std::uint64_t requests = 0;
   double seconds = 0;
+  // The window: as negotiated at the last handshake, and the most requests that were in flight at once.
+  std::uint8_t window = 1;
+  std::uint64_t most_in_flight = 0;
 };
 
 struct Answer {
@@ -102,8 +109,38 @@ class TargetLink {
   std::uint16_t payload_budget() const { return budget_.payload(); }
   // The corruption rate per byte the recent frames imply (link_damage.h).
   double damage_rate(bool* at_least = nullptr) const { return damage_.rate(at_least); }
+  // COLUMN requests in flight at most: the smaller of the options' and the board's window.
+  std::uint8_t window() const { return stats_.window; }
+
+  // The window's primitives (column_window.h). post() sends a request without waiting and returns
+  // its sequence number and wire bytes; collect() returns the next thing that comes back.
+  struct Posted {
+    std::uint16_t sequence;
+    std::size_t wire_bytes;
+  };
+  Posted post(protocol::MessageType type, const std::vector<std::uint8_t>& payload);
+  struct Arrival {
+    enum Kind { frame, refused, damaged, timed_out } kind = timed_out;
+    std::uint16_t sequence = 0;     // frame, refused (as far as the refused header was read)
+    Answer answer;                  // frame
+    protocol::ErrorCode refusal{};  // refused
+    std::size_t wire_bytes = 0;     // frame, damaged: the bytes it took
+    bool heard = false;             // timed_out: some bytes came, none of them a frame
+  };
+  // Waits until the deadline for one; `wait` false: only from the bytes already read (timed_out
+  // when they hold none, without counting a timeout).
+  Arrival collect(std::chrono::steady_clock::time_point deadline, bool wait = true);
+  // What an answer of ERROR to `type` means, thrown: TargetResetError or TargetError.
+  [[noreturn]] void throw_refusal(protocol::MessageType type, const Answer& answer) const;
+  // The round trip and damage bookkeeping request() does, for requests in a window.
+  RetransmitTimer& timer() { return timer_; }
+  void observe_frame(std::size_t wire_bytes, bool damaged) { damage_.observe(wire_bytes, damaged); }
+  FrameBudget& budget() { return budget_; }
+  void shrink();
+  LinkStats& counters() { return stats_; }
 
   const LinkStats& stats() const { return stats_; }
+  const LinkOptions& options() const { return options_; }
   Transport& transport() { return transport_; }
 
  private:
@@ -120,7 +157,8 @@ class TargetLink {
   std::string failure(const TransportError& e) const;
   std::string silence(protocol::MessageType type, const Tally& tally) const;
   std::string damage(protocol::MessageType type, const Tally& tally, std::size_t wire_bytes) const;
-  void shrink();
+  std::vector<std::uint8_t> framed(protocol::MessageType type, const std::vector<std::uint8_t>& payload,
+                                   std::uint16_t sequence) const;
   Transport& transport_;
   LinkOptions options_;
   RetransmitTimer timer_;

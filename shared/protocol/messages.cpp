@@ -67,6 +67,7 @@ size_t encode(const HelloReply& m, uint8_t* out, size_t capacity) {
   w.u16(m.max_payload);
   w.u8(static_cast<uint8_t>(m.link));
   w.u32(m.session);
+  w.u8(m.window);
   return w.ok() ? w.size() : 0;
 }
 
@@ -85,6 +86,7 @@ bool decode(const uint8_t* in, size_t size, HelloReply* m) {
   m->max_payload = r.u16();
   m->link = static_cast<LinkKind>(r.u8());
   m->session = r.u32();
+  m->window = r.u8();
   return r.done();
 }
 

@@ -50,7 +50,7 @@ struct BoardLoop : ::testing::Test {
   std::vector<uint8_t> sent;
 
   void SetUp() override {
-    session_init(session, board_session_identity("looptest", 0xB0A2D, protocol::LinkKind::uart, 7), memory.memory(),
+    session_init(session, board_session_identity("looptest", 0xB0A2D, protocol::LinkKind::uart, 7), memory.memory(1),
                  {this, [](void* self, const uint8_t* bytes, size_t n) {
                     auto& out = static_cast<BoardLoop*>(self)->sent;
                     out.insert(out.end(), bytes, bytes + n);

@@ -29,9 +29,9 @@ struct Harness {
   std::vector<uint8_t> sent;  // everything the target wrote
   uint16_t sequence = 0;
 
-  Harness() {
+  explicit Harness(uint8_t window = 1) {
     const SessionIdentity id{"test", 1, 2, 3, 0xABCD, protocol::LinkKind::byte_stream, kSession};
-    session_init(session, id, {arena, sizeof arena, receive, scratch, answer, kPayload}, {this, &Harness::capture});
+    session_init(session, id, {arena, sizeof arena, receive, scratch, answer, kPayload, window}, {this, &Harness::capture});
   }
   static void capture(void* self, const uint8_t* bytes, size_t n) {
     auto* h = static_cast<Harness*>(self);
@@ -140,10 +140,94 @@ TEST(Session, HelloAnswersIdentityAndCapacityWhateverTheSessionField) {
   EXPECT_EQ(r.max_payload, kPayload);
   EXPECT_EQ(r.build_id, 0xABCDu);
 
+  EXPECT_EQ(r.window, 1);  // the harness's link holds one request in flight
+
   protocol::encode_hello(99, hello.data(), 2);
   const auto refused = h.ask(MessageType::hello, hello);
   EXPECT_EQ(h.error_of(refused).code, ErrorCode::bad_version);
   EXPECT_EQ(h.error_of(refused).value, protocol::kProtocolVersion);
+}
+
+// ---- The window (protocol 3): several COLUMN runs in flight, go-back-N ----
+
+void begin_scene(Harness& h, uint16_t n, protocol::SolveMode mode);  // below, with the zero runs' tests
+
+protocol::HelloReply hello_of(Harness& h) {
+  std::vector<uint8_t> hello(2);
+  protocol::encode_hello(protocol::kProtocolVersion, hello.data(), 2);
+  const auto a = h.ask(MessageType::hello, hello);
+  protocol::HelloReply r{};
+  EXPECT_TRUE(protocol::decode(a.second.data(), a.second.size(), &r));
+  return r;
+}
+
+TEST(SessionWindow, HelloSaysTheBoardsWindowWithinOneToTheMost) {
+  for (const auto& [given, said] : {std::pair<uint8_t, uint8_t>{0, 1},
+                                    {1, 1},
+                                    {8, 8},
+                                    {protocol::kMaxWindow, protocol::kMaxWindow},
+                                    {255, protocol::kMaxWindow}}) {
+    Harness h(given);
+    EXPECT_EQ(hello_of(h).window, said) << int{given};
+  }
+}
+
+TEST(SessionWindow, AHostOfProtocolTwoIsRefusedWithThisVersion) {
+  Harness h(8);
+  std::vector<uint8_t> hello(2);
+  protocol::encode_hello(2, hello.data(), 2);  // the version before the window
+  const auto refused = h.ask(MessageType::hello, hello);
+  EXPECT_EQ(h.error_of(refused).code, ErrorCode::bad_version);
+  EXPECT_EQ(h.error_of(refused).detail, 2);
+  EXPECT_EQ(h.error_of(refused).value, 3u);
+}
+
+TEST(SessionWindow, AUsbBoardsWindowIsTheAnswersItsSendQueueHolds) {
+  EXPECT_EQ(window_for_answer_queue(0), 1);
+  EXPECT_EQ(window_for_answer_queue(protocol::frame_wire_bytes(protocol::kStatusReplyBytes) * 5 + 1), 5);
+  EXPECT_EQ(window_for_answer_queue(1 << 20), protocol::kMaxWindow);
+}
+
+TEST(SessionWindow, RunsInFlightAreAcknowledgedCumulativelyAndAGapIsNotStored) {
+  Harness h(8);
+  begin_scene(h, 6, protocol::SolveMode::streaming);
+  h.ask(MessageType::solve, bytes_of(protocol::SolveRequest{0x80000000u, 10, 0}));
+  const uint16_t* slot = h.session.mantissas + h.session.next_slot * 6;  // 12 bytes: 4-aligned, slots adjacent
+  const uint16_t unwritten = slot[4];                                    // whatever the arena held
+  // Two runs in flight at once, the one between them lost: the first is stored, the one after the
+  // gap answered and not stored, both answers saying what the column holds.
+  std::vector<uint8_t> bytes;
+  for (const auto& run : {column(0, 16, 0, {1, 2}), column(0, 16, 4, {5, 6})}) {
+    const std::vector<uint8_t> f = h.frame(MessageType::column, run, ++h.sequence);
+    bytes.insert(bytes.end(), f.begin(), f.end());
+  }
+  const auto answers = h.feed(bytes);
+  ASSERT_EQ(answers.size(), 2u);
+  for (const auto& a : answers) {
+    protocol::StatusReply st{};
+    ASSERT_TRUE(protocol::decode(a.second.data(), a.second.size(), &st));
+    EXPECT_EQ(st.shooter_received, 2);
+    EXPECT_EQ(st.state, protocol::TargetState::need_column);
+  }
+  EXPECT_EQ(slot[4], unwritten);  // the run past the gap left nothing
+  // Resent from the acknowledged count, overlapping it: only what lies past it is written, so a
+  // held entry never changes (here the overlap disagrees, as no honest host's would).
+  const auto a = h.ask(MessageType::column, column(0, 16, 1, {9, 3, 4}));
+  protocol::StatusReply st{};
+  ASSERT_TRUE(protocol::decode(a.second.data(), a.second.size(), &st));
+  EXPECT_EQ(st.shooter_received, 4);
+  EXPECT_EQ(std::vector<uint16_t>(slot, slot + 4), (std::vector<uint16_t>{1, 2, 3, 4}));
+  // A late duplicate of a run it holds: answered, nothing changes.
+  const auto late = h.ask(MessageType::column, column(0, 16, 0, {7, 7}));
+  ASSERT_TRUE(protocol::decode(late.second.data(), late.second.size(), &st));
+  EXPECT_EQ(st.shooter_received, 4);
+  EXPECT_EQ(slot[0], 1);
+  // An overlap with another shift than the held entries' is a bad column, and changes nothing.
+  EXPECT_EQ(h.error_of(h.ask(MessageType::column, column(0, 15, 3, {4, 5}))).code, ErrorCode::bad_column);
+  EXPECT_EQ(slot[4], unwritten);
+  h.ask(MessageType::column, column(0, 16, 4, {5, 6}));
+  EXPECT_EQ(h.session.state, protocol::TargetState::solving);
+  EXPECT_EQ(std::vector<uint16_t>(slot, slot + 6), (std::vector<uint16_t>{1, 2, 3, 4, 5, 6}));
 }
 
 TEST(Session, DamagedFramesAreRefusedUnsequencedAndChangeNothing) {
@@ -274,7 +358,12 @@ TEST(Session, StreamingWithLookaheadTakesTheFollowingColumnEarlyAndAColumnAfterT
   ASSERT_TRUE(protocol::decode(a.second.data(), a.second.size(), &st));
   EXPECT_EQ(st.following_received, 1);
   EXPECT_EQ(st.shooter_received, 0);
-  EXPECT_EQ(h.error_of(h.ask(MessageType::column, column(2, 16, 0, {1}))).code, ErrorCode::out_of_order);  // not scheduled
+  // Not scheduled (the window: in flight across a shot): answered with STATUS, nothing stored.
+  a = h.ask(MessageType::column, column(2, 16, 0, {1}));
+  ASSERT_EQ(a.first.type, static_cast<uint8_t>(MessageType::status_reply));
+  ASSERT_TRUE(protocol::decode(a.second.data(), a.second.size(), &st));
+  EXPECT_EQ(st.following_received, 1);
+  EXPECT_EQ(st.shooter_received, 0);
   a = h.ask(MessageType::column, column(0, 16, 0, {0, 20000, 20000}));
   ASSERT_TRUE(protocol::decode(a.second.data(), a.second.size(), &st));
   EXPECT_EQ(st.state, protocol::TargetState::solving);  // the shot is pending: answered before it runs

@@ -37,6 +37,22 @@ TEST(TargetLink, ATargetOfAnotherProtocolVersionIsRefusedByNameWithWhatToDo) {
   }
 }
 
+TEST(TargetLink, ATargetFromBeforeTheWindowRefusesOurHelloAndIsNamedWithItsVersion) {
+  ScriptedTarget target;  // a protocol-2 board: it answers a HELLO of 3 with bad_version, value 2
+  std::vector<std::uint8_t> refusal(16);
+  refusal.resize(protocol::encode(protocol::ErrorReply{protocol::ErrorCode::bad_version, 3, 2}, refusal.data(), refusal.size()));
+  target.answers.push_back({protocol::MessageType::error, refusal});
+  TargetLink link(target);
+  try {
+    link.handshake();
+    FAIL() << "a protocol-2 target was accepted";
+  } catch (const LinkError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find(target.describe() + " speaks protocol version 2, this host speaks 3"), std::string::npos) << what;
+    EXPECT_NE(what.find("flash firmware built from this release"), std::string::npos) << what;
+  }
+}
+
 TEST(TargetLink, SilenceEndsAfterTheStatedAttemptsWithAClearError) {
   ScriptedTarget target;  // no answers at all
   TargetLink link(target, {std::chrono::milliseconds(1), 4});

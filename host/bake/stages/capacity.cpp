@@ -12,7 +12,7 @@ namespace {
 
 StageOutcome capacity(BakeContext& ctx) {
   const BakeOptions& o = ctx.options;
-  const TargetChoice target{o.target, o.emulator_args, o.count_instructions};
+  const TargetChoice target{o.target, o.emulator_args, o.count_instructions, o.window};
   const TargetConnection& connection = connect_target(ctx.resident, target, target_identity(o));
   check_capacity(connection.hello(), ctx.artefacts.get<LoadedScene>().scene, ctx.artefacts.get<MeshedScene>().mesh, o.mode);
   return {};

@@ -17,7 +17,7 @@ StageOutcome solve(BakeContext& ctx) {
   const ResolvedSettings& settings = ctx.artefacts.get<ResolvedSettings>();
   QuantiseStageResult& q = ctx.artefacts.get_mutable<QuantiseStageResult>();
   const SolveStageResult s = run_solve_stage(ctx.resident,
-                                             {.target = {o.target, o.emulator_args, o.count_instructions},
+                                             {.target = {o.target, o.emulator_args, o.count_instructions, o.window},
                                               .identity = target_identity(o),
                                               .mode = o.mode,
                                               .geometry_key = ctx.artefacts.get<GeometryKey>().value,

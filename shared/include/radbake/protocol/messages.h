@@ -4,13 +4,16 @@
 // answer is also the acknowledgement, and a repeated sequence number is a retransmission (the
 // target answers it again from its cache without acting twice).
 //
-//   HELLO          → HELLO_REPLY   versions, build, name, capacity, frame size, link, session id
+//   HELLO          → HELLO_REPLY   versions, build, name, capacity, frame size, link, session id,
+//                                  window
 //   BEGIN_SCENE    → OK            patch count, channels, resident or streaming
 //   PATCHES        → OK            a run of patches in order: area, reflectance, emission
 //   COLUMN         → OK | STATUS   a run of one column's mantissas in order, dense or with its
 //                                  zeros as counts. Resident (OK): any time before SOLVE, columns
 //                                  in order. Streaming (STATUS): the next shooter's column, or with
-//                                  lookahead the following one's
+//                                  lookahead the following one's. Several runs may be in flight
+//                                  (the window): each is answered with STATUS, whose counts are
+//                                  a cumulative acknowledgement (see "The window" below)
 //   SOLVE          → STATUS        start (or restart after new PATCHES) with tolerance and shot limit
 //   STATUS         → STATUS        progress: state, shooter wanted, shots, powers, saturations
 //   READ_RESULT    → RESULT        a run of radiosity values
@@ -23,7 +26,9 @@
 namespace radbake::protocol {
 
 // 2: COLUMN runs may carry their zeros as counts (kColumnZeroRuns).
-inline constexpr uint16_t kProtocolVersion = 2;
+// 3: HELLO_REPLY says the board's window; streaming COLUMN runs it cannot use now are answered
+//    with STATUS, not refused (the window below).
+inline constexpr uint16_t kProtocolVersion = 3;
 inline constexpr size_t kTargetNameBytes = 16;
 inline constexpr uint16_t kNoPatch = 0xFFFF;  // "none" where a patch index is expected
 
@@ -82,7 +87,20 @@ struct HelloReply {
   uint16_t max_payload;  // the largest payload the target accepts in one frame
   LinkKind link;
   uint32_t session;
+  uint8_t window;  // streaming COLUMN requests the board's link holds in flight without loss (1..kMaxWindow)
 };
+
+// The window (protocol 3). A streaming host keeps up to `window` COLUMN runs in flight without
+// waiting for their answers (go-back-N). The target acts on frames in the order they arrive and
+// keeps nothing out of order: a run is stored when it starts at or before the entries its column
+// already holds (a run's entries are a pure function of column and offset, so an overlap rewrites
+// the same values), and a run past them (one before it was lost), for a column not scheduled, or
+// after the end of the solve is answered with STATUS and not stored. So every answer is a
+// cumulative acknowledgement (shooter_received, following_received) and the host resends from
+// there; the one-answer retransmission cache still serves a repeated sequence number. Nothing of
+// this needs memory on the target beyond its one frame buffer: what bounds the window is the
+// board's link, which must hold the window's requests and answers while the session works.
+inline constexpr uint8_t kMaxWindow = 32;
 
 struct BeginScene {
   uint16_t patch_count;
@@ -172,6 +190,8 @@ struct ErrorReply {
   uint16_t detail;
   uint32_t value;
 };
+
+inline constexpr size_t kStatusReplyBytes = 43;  // STATUS_REPLY's payload, for sizing answer queues
 
 struct StatusReply {
   TargetState state;
