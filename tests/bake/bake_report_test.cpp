@@ -43,7 +43,8 @@ const char* const kFullReport = R"({
             "instructions": {"total": 98765432, "per_shot_median": 2345.5, "shots_counted": 412, "ticks_per_instruction": 12.8,
                              "method": "QEMU -icount shift=8, SysTick"}},
   "link": {"bytes_sent": 5000, "bytes_sent_by_request": {"column": 4000, "hello": 16}, "bytes_received": 900,
-           "frames_sent": 40, "frames_received": 41, "retransmits": 1, "timeouts": 1, "requests": 39,
+           "frames_sent": 40, "frames_received": 41, "retransmits": 1, "timeouts": 1, "window": 8, "most_in_flight": 2,
+           "requests": 39,
            "seconds": 0.25, "projected": {"usb_bulk_seconds": 0.043, "hid_seconds": 0.17}},
   "display": {
     "files": ["lightmap.png", "view.png"],
@@ -78,6 +79,8 @@ TEST(BakeReport, ReadsBackEverySectionItWrites) {
   EXPECT_EQ(read.scene.textures[0].mean_reflectance[1], 0.225);
   EXPECT_EQ(read.solve.shots, 412u);
   EXPECT_EQ(read.solve.stop, "converged");
+  EXPECT_EQ(read.link.window, 8u);
+  EXPECT_EQ(read.link.most_in_flight, 2u);
   EXPECT_EQ(read.link.bytes_sent, 5000u);
   EXPECT_EQ(read.display.camera, "278,273,-800,278,273,0,0,1,0,39");
   EXPECT_EQ(read.display.lightmap["pages"][1]["png"], "lightmap-1.png");
