@@ -1,7 +1,7 @@
 find_package(benchmark REQUIRED)
 
 # Speed and convergence figures live here, never in timed tests.
-add_executable(radbake_bench main.cpp solver_bench.cpp link_bench.cpp formfactor_bench.cpp bake_bench.cpp)
+add_executable(radbake_bench main.cpp solver_bench.cpp link_bench.cpp formfactor_bench.cpp visibility_bench.cpp bake_bench.cpp)
 target_link_libraries(radbake_bench PRIVATE radbake_bake radbake_analytic radbake_reference radbake_formfactor benchmark::benchmark)
 # The noisy-link benchmark damages bytes with the tests' fault transport (tests/support).
 if(TARGET radbake_test_support)

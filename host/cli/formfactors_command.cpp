@@ -112,7 +112,11 @@ void add_formfactors_command(CLI::App& app) {
                   "raycast, high: sample points per patch of a pair, a perfect square (4, 16, 64, ...); high casts them "
                   "only for pairs a blocker may stand between")
       ->check(CLI::Range(1, 4096));
-  cmd->add_option("--seed", o->method.seed, "raycast, high: seed of the jittered samples");
+  cmd->add_option("--visibility", o->method.visibility,
+                  "high: rays (Embree rays, --samples per patch; the default) or clip (exact shadow clipping at "
+                  "adaptive Gauss-Legendre points of the smaller patch, --samples per cell)")
+      ->check(CLI::IsMember(high_visibility_names()));
+  cmd->add_option("--seed", o->method.seed, "raycast, high with rays: seed of the jittered samples");
   cmd->add_option("--order", o->method.quadrature_order,
                   "high: Gauss-Legendre points per piece of the exact contour integral (default 8)")
       ->check(CLI::Range(1, 64));

@@ -16,18 +16,29 @@ const std::vector<std::string>& form_factor_method_names() {
   return names;
 }
 
+const std::vector<std::string>& high_visibility_names() {
+  static const std::vector<std::string> names{"clip", "rays"};
+  return names;
+}
+
 std::string form_factor_method_help() {
   return "raycast (Embree visibility between stratified samples, exact point-to-polygon kernel, pairs once), "
-         "hemicube (CPU rasterised, per patch centroid), high (exact contour integral times ray-cast visibility only "
-         "where a blocker may intervene: exact in empty rooms), or exact-unoccluded (contour integral, no visibility: "
+         "hemicube (CPU rasterised, per patch centroid), high (exact contour integral times a visibility only where a "
+         "blocker may intervene, by exact shadow clipping or by rays: exact in empty rooms), or exact-unoccluded (contour "
+         "integral, no visibility: "
          "empty convex rooms only)";
 }
 
 std::string form_factor_method_key(const FormFactorMethod& m) {
   if (m.name == "hemicube") return "hemicube resolution=" + std::to_string(m.resolution);
   if (m.name == "raycast") return "raycast samples=" + std::to_string(m.samples) + " seed=" + std::to_string(m.seed);
-  if (m.name == "high")
+  // high with rays keeps the key it had before clipping existed (same numbers, same cache entry);
+  // clip has no seed (no random numbers).
+  if (m.name == "high" && m.visibility == "rays")
     return "high samples=" + std::to_string(m.samples) + " seed=" + std::to_string(m.seed) +
+           " order=" + std::to_string(m.quadrature_order);
+  if (m.name == "high")
+    return "high visibility=" + m.visibility + " samples=" + std::to_string(m.samples) +
            " order=" + std::to_string(m.quadrature_order);
   return m.name;
 }
@@ -64,6 +75,9 @@ FormFactorMatrix compute_form_factors(const FormFactorScene& s, const FormFactor
     run.pairs_traced = rs.pairs_traced;
   } else if (m.name == "high") {
     formfactor::HighOptions h;
+    if (m.visibility == "clip") h.visibility = formfactor::HighVisibility::clip;
+    else if (m.visibility == "rays") h.visibility = formfactor::HighVisibility::rays;
+    else throw std::invalid_argument("unknown high visibility '" + m.visibility + "' (clip or rays)");
     h.quadrature.order = m.quadrature_order;
     h.samples_per_pair = m.samples;
     h.seed = m.seed;
@@ -74,6 +88,7 @@ FormFactorMatrix compute_form_factors(const FormFactorScene& s, const FormFactor
     run.rays = hs.rays;
     run.pairs = hs.pairs;
     run.pairs_traced = hs.pairs_traced;
+    run.clip_points = hs.clip_points;
   } else {
     throw std::invalid_argument("unknown form-factor method '" + m.name + "'");
   }

@@ -15,13 +15,20 @@ struct FormFactorMethod {
   std::string name = "raycast";  // one of form_factor_method_names()
   int resolution = 128;          // hemicube: pixels across the top face
   int samples = 16;              // raycast, high: sample points per patch of a pair (a perfect square)
-  std::uint32_t seed = 1;        // raycast, high: seed of the jittered samples
-  int quadrature_order = 8;      // high: Gauss–Legendre points per piece of the contour integral
-  int threads = 0;               // 0: every core; never changes the numbers
+  // high: how a pair that something may occlude gets its visibility: "rays" (Embree, `samples` per
+  // patch) or "clip" (exact shadow clipping at adaptive Gauss–Legendre points of the smaller patch,
+  // `samples` per cell). rays stays the default until the presets are measured with clip (README
+  // "Visibility": clip is 10× as accurate on the open shell, slower on rotated blocks).
+  std::string visibility = "rays";
+  std::uint32_t seed = 1;    // raycast, high: seed of the jittered samples
+  int quadrature_order = 8;  // high: Gauss–Legendre points per piece of the contour integral
+  int threads = 0;           // 0: every core; never changes the numbers
 };
 
 // "raycast", "hemicube", "high", "exact-unoccluded"
 const std::vector<std::string>& form_factor_method_names();
+// high's visibility: "clip", "rays"
+const std::vector<std::string>& high_visibility_names();
 // For --help: what each method does and costs.
 std::string form_factor_method_help();
 
@@ -35,6 +42,7 @@ struct FormFactorRunStats {
   std::uint64_t rays = 0;
   std::uint64_t pairs = 0;
   std::uint64_t pairs_traced = 0;  // raycast, high: pairs that cast rays (high: the blocker test found something)
+  std::uint64_t clip_points = 0;   // high with clip visibility: source points whose shadows were clipped
 };
 
 // Throws std::invalid_argument for an unknown method or bad parameters, and for exact-unoccluded on a

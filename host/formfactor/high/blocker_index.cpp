@@ -164,6 +164,21 @@ std::uint32_t BlockerIndex::build(std::uint32_t first, std::uint32_t count) {
 
 bool BlockerIndex::may_block(std::span<const glm::dvec3> pi, const exact::Plane& plane_i, int i, std::span<const glm::dvec3> pj,
                              const exact::Plane& plane_j, int j) const {
+  return visit(pi, plane_i, i, pj, plane_j, j, [](const Triangle&) { return true; });
+}
+
+void BlockerIndex::candidates(std::span<const glm::dvec3> pi, const exact::Plane& plane_i, int i, std::span<const glm::dvec3> pj,
+                              const exact::Plane& plane_j, int j, std::vector<BlockerTriangle>& out) const {
+  out.clear();
+  visit(pi, plane_i, i, pj, plane_j, j, [&out](const Triangle& t) {
+    out.push_back({{t.a, t.b, t.c}, t.owner});
+    return false;
+  });
+}
+
+template <typename Found>
+bool BlockerIndex::visit(std::span<const glm::dvec3> pi, const exact::Plane& plane_i, int i, std::span<const glm::dvec3> pj,
+                         const exact::Plane& plane_j, int j, Found&& found) const {
   if (nodes_.empty()) return false;
   const double tol = tolerance_;
   glm::dvec3 lo(pi[0]), hi(pi[0]);
@@ -216,7 +231,7 @@ bool BlockerIndex::may_block(std::span<const glm::dvec3> pi, const exact::Plane&
       const Triangle& t = triangles_[k];
       if (t.owner == i || t.owner == j) continue;
       if (!enters_pair_box(t.box) || !vertex_in_front(t, plane_i) || !vertex_in_front(t, plane_j)) continue;
-      if (splits_pair(t.plane)) return true;
+      if (splits_pair(t.plane) && found(t)) return true;
     }
   }
   return false;

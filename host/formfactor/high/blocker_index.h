@@ -21,6 +21,7 @@
 // nothing.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <span>
 #include <vector>
@@ -31,6 +32,12 @@
 #include "formfactor/patch_geometry.h"
 
 namespace radbake::formfactor::high {
+
+// A triangle that may block a pair, as the index found it, and the patch it is part of (−1: an occluder).
+struct BlockerTriangle {
+  std::array<glm::dvec3, 3> corners;
+  std::int32_t owner;
+};
 
 class BlockerIndex {
  public:
@@ -44,6 +51,11 @@ class BlockerIndex {
   // `pi` and `pj` (the patches i and j, vertices as in the scene) with planes `plane_i`, `plane_j`.
   bool may_block(std::span<const glm::dvec3> pi, const exact::Plane& plane_i, int i, std::span<const glm::dvec3> pj,
                  const exact::Plane& plane_j, int j) const;
+
+  // Every triangle for which may_block() would answer true (each passing every test above), into
+  // `out` (replaced, its capacity reused): what the exact shadow clipping projects.
+  void candidates(std::span<const glm::dvec3> pi, const exact::Plane& plane_i, int i, std::span<const glm::dvec3> pj,
+                  const exact::Plane& plane_j, int j, std::vector<BlockerTriangle>& out) const;
 
   std::size_t triangle_count() const { return triangles_.size(); }
 
@@ -69,6 +81,12 @@ class BlockerIndex {
     exact::Plane plane;
     Box box;
   };
+
+  // The traversal behind may_block() and candidates(): calls found(t) for each triangle passing every
+  // test, stopping (and returning true) at the first for which it returns true.
+  template <typename Found>
+  bool visit(std::span<const glm::dvec3> pi, const exact::Plane& plane_i, int i, std::span<const glm::dvec3> pj,
+             const exact::Plane& plane_j, int j, Found&& found) const;
 
   // `vertices`: every patch and occluder vertex, for the test of supporting planes.
   void group_coplanar_triangles(double scale, const std::vector<glm::dvec3>& vertices);

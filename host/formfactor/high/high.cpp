@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <memory>
 #include <mutex>
 #include <stdexcept>
@@ -11,6 +12,7 @@
 #include "formfactor/exact/gauss_legendre.h"
 #include "formfactor/exact/polygon_to_polygon.h"
 #include "formfactor/high/blocker_index.h"
+#include "formfactor/high/clipped_visibility.h"
 #include "formfactor/raycast/occlusion_scene.h"
 #include "formfactor/raycast/pair_estimator.h"
 #include "formfactor/row_scheduler.h"
@@ -25,6 +27,8 @@ constexpr double kRelativeBlockerTolerance = 1e-9;
 // One thread's tools: the visibility estimator (which counts its rays) and its own pair counts.
 struct Worker {
   raycast::PairEstimator visibility;
+  high::ClippedVisibility clipped;
+  std::vector<high::BlockerTriangle> blockers;  // clip: the pair's candidates
   std::uint64_t exchanging = 0, traced = 0;
 };
 
@@ -34,6 +38,10 @@ FormFactorMatrix high_form_factors(const FormFactorScene& scene, const HighOptio
   if (!raycast::is_perfect_square(options.samples_per_pair))
     throw std::invalid_argument("high samples_per_pair must be a positive perfect square (k × k strata), not " +
                                 std::to_string(options.samples_per_pair));
+  if (options.visibility == HighVisibility::clip &&
+      std::lround(std::sqrt(static_cast<double>(options.samples_per_pair))) > exact::kMaxGaussLegendreOrder)
+    throw std::invalid_argument("high clip visibility takes at most " + std::to_string(exact::kMaxGaussLegendreOrder) +
+                                "² points, not " + std::to_string(options.samples_per_pair));
   if (options.threads < 0) throw std::invalid_argument("high threads must be 0 (all) or more");
   const exact::ContourQuadrature& q = options.quadrature;
   if (q.order < 1 || q.order > exact::kMaxGaussLegendreOrder || !(q.min_ellipse > 1.0))
@@ -59,13 +67,16 @@ FormFactorMatrix high_form_factors(const FormFactorScene& scene, const HighOptio
       n, resolve_threads(options.threads), options.progress,
       [&] {
         auto worker = std::make_shared<Worker>(
-            Worker{raycast::PairEstimator(prepared, occlusion, options.samples_per_pair, options.seed, scale)});
+            Worker{raycast::PairEstimator(prepared, occlusion, options.samples_per_pair, options.seed, scale),
+                   high::ClippedVisibility(prepared, options.samples_per_pair, scale, kRelativeBlockerTolerance * scale),
+                   {}});
         {
           const std::lock_guard lock(workers_mutex);
           workers.push_back(worker);
         }
         // Row i computes the pairs (i, j > i) and writes F_ij and F_ji: each entry has one writer.
-        return [worker, &f, &scene, &prepared, &blockers, &q, n](int i) {
+        const bool clip = options.visibility == HighVisibility::clip;
+        return [worker, &f, &scene, &prepared, &blockers, &q, n, clip](int i) {
           const std::size_t si = static_cast<std::size_t>(i);
           const exact::PreparedPolygon& pi = prepared[si].polygon;
           for (int j = i + 1; j < n; ++j) {
@@ -76,7 +87,13 @@ FormFactorMatrix high_form_factors(const FormFactorScene& scene, const HighOptio
             double af = exact::area_form_factor(pi, pj, q);
             if (af == 0.0) continue;
             ++worker->exchanging;
-            if (blockers.may_block(pi.vertices(), pi.plane(), i, pj.vertices(), pj.plane(), j)) {
+            if (clip) {
+              blockers.candidates(pi.vertices(), pi.plane(), i, pj.vertices(), pj.plane(), j, worker->blockers);
+              if (!worker->blockers.empty()) {
+                ++worker->traced;
+                af *= worker->clipped.visible_fraction(i, j, worker->blockers);
+              }
+            } else if (blockers.may_block(pi.vertices(), pi.plane(), i, pj.vertices(), pj.plane(), j)) {
               ++worker->traced;
               af *= worker->visibility.visible_fraction(i, j);
             }
@@ -94,6 +111,7 @@ FormFactorMatrix high_form_factors(const FormFactorScene& scene, const HighOptio
       stats->pairs_exchanging += w->exchanging;
       stats->pairs_traced += w->traced;
       stats->rays += w->visibility.counters().rays;
+      stats->clip_points += w->clipped.points_evaluated();
     }
     stats->seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   }

@@ -4,13 +4,17 @@
 //
 // the first factor the double contour integral of formfactor/exact (closed forms for shared edges,
 // the same numbers as exact-unoccluded to the last bit), V_ij the pair's visibility. V_ij is exactly
-// 1, at no ray, unless the conservative test of blocker_index.h finds a triangle (of an occluder or
+// 1, at no cost, unless the conservative test of blocker_index.h finds a triangle (of an occluder or
 // of another patch: blocks are solved patches too) that could stand between the two; only then is
-// it estimated by Embree rays, as the ray caster's kernel-weighted visible fraction over √N × √N
-// jittered points on each patch (formfactor/raycast: its occlusion scene, samplers and random
-// numbers). So the factor is exact wherever nothing intervenes (every pair of an empty convex room),
-// exactly 0 where every ray is blocked (a floor patch under a block), and elsewhere carries only the
-// sampling error of the visibility, never that of the kernel.
+// it computed, in one of two ways:
+//   - clip: exact shadow clipping at adaptive Gauss–Legendre points of the smaller
+//     patch, √N × √N per cell (clipped_visibility.h), as View3D does; deterministic, no rays;
+//   - rays (the default): Embree rays, the ray caster's kernel-weighted visible fraction over √N × √N jittered
+//     points on each patch (formfactor/raycast: its occlusion scene, samplers and random numbers).
+// So the factor is exact wherever nothing intervenes (every pair of an empty convex room), exactly
+// 0 where the blockers hide everything (a floor patch under a block), never above the unoccluded
+// factor, and elsewhere carries only the visibility's error (clip: of the outer quadrature; rays:
+// sampling), never that of the kernel. README "Visibility" has the measurements behind the default.
 #pragma once
 
 #include <cstdint>
@@ -21,12 +25,15 @@
 
 namespace radbake::formfactor {
 
+enum class HighVisibility { clip, rays };
+
 struct HighOptions {
+  HighVisibility visibility = HighVisibility::rays;
   exact::ContourQuadrature quadrature{};  // of the unoccluded factor
-  // Sample points per patch for a pair's visibility, a perfect square; a pair that needs rays
-  // casts samples_per_pair² of them.
+  // A perfect square. clip: Gauss–Legendre points on the smaller patch of a pair; rays: sample
+  // points per patch, so that a pair that needs rays casts samples_per_pair² of them.
   int samples_per_pair = 16;
-  std::uint32_t seed = 1;  // the visibility samples come from (seed, i, j) alone
+  std::uint32_t seed = 1;  // rays: the visibility samples come from (seed, i, j) alone; clip: unused
   int threads = 0;         // 0: every core; never changes the numbers
   // Fraction of pairs done (non-decreasing, 1 at the end), from worker threads, never two at once.
   std::function<void(double)> progress;
@@ -38,6 +45,7 @@ struct HighStats {
   std::uint64_t pairs_exchanging = 0;  // of which the unoccluded factor is > 0
   std::uint64_t pairs_traced = 0;      // of which the blocker test sent to rays
   std::uint64_t rays = 0;
+  std::uint64_t clip_points = 0;  // clip: source points whose visible factor was computed
   double pairs_per_second() const { return seconds > 0.0 ? static_cast<double>(pairs) / seconds : 0.0; }
   double rays_per_second() const { return seconds > 0.0 ? static_cast<double>(rays) / seconds : 0.0; }
 };

@@ -20,9 +20,11 @@ TEST(HighMethod, IsDispatchedByName) {
   m.name = "high";
   m.samples = 4;
   m.seed = 9;
+  m.visibility = "rays";
   FormFactorRunStats stats;
   const FormFactorMatrix f = compute_form_factors(s, m, {}, &stats);
   formfactor::HighOptions o;
+  o.visibility = formfactor::HighVisibility::rays;
   o.samples_per_pair = 4;
   o.seed = 9;
   EXPECT_TRUE(f.values == formfactor::high_form_factors(s, o).values);
@@ -41,10 +43,13 @@ TEST(HighMethod, CacheKeysDifferByEveryParameterButThreads) {
   m.samples = 64;
   keys.insert(key(m));
   m = base;
-  m.seed = 2;
+  m.seed = 2;  // the rays' seed
   keys.insert(key(m));
   m = base;
   m.quadrature_order = 12;
+  keys.insert(key(m));
+  m = base;
+  m.visibility = "clip";
   keys.insert(key(m));
   m = base;
   m.name = "raycast";
@@ -52,13 +57,21 @@ TEST(HighMethod, CacheKeysDifferByEveryParameterButThreads) {
   m = base;
   m.name = "exact-unoccluded";
   keys.insert(key(m));
-  EXPECT_EQ(keys.size(), 6u);
+  EXPECT_EQ(keys.size(), 7u);
   m = base;
   m.threads = 1;
   EXPECT_EQ(key(m), key(base));
   m = base;
   m.resolution = 64;  // a hemicube knob: not high's
   EXPECT_EQ(key(m), key(base));
+  // rays keeps the key it had before clip existed, so its cached matrices stay valid.
+  EXPECT_EQ(key(base), "high samples=16 seed=1 order=8");
+  FormFactorMethod clip = base;
+  clip.visibility = "clip";
+  EXPECT_EQ(key(clip), "high visibility=clip samples=16 order=8");
+  m = clip;
+  m.seed = 2;  // clip draws no random numbers
+  EXPECT_EQ(key(m), key(clip));
 }
 
 }  // namespace

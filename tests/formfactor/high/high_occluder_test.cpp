@@ -1,3 +1,4 @@
+// The rays visibility of the high method (high_clip_test.cpp has the default, clip).
 // Parallel unit squares at gap 1 with a square blocker between them: complete blocking gives
 // exactly 0, a half-size blocker the shadowed-kernel quadrature (occluded_squares_reference.h)
 // within a sampling error that falls as the visibility samples rise; reciprocity to rounding.
@@ -20,6 +21,7 @@ FormFactorScene with_occluder(const testing::SquareOccluder& o) {
 
 HighOptions samples(int n, std::uint32_t seed) {
   HighOptions o;
+  o.visibility = HighVisibility::rays;
   o.samples_per_pair = n;
   o.seed = seed;
   return o;
