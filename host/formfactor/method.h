@@ -18,7 +18,8 @@ struct FormFactorMethod {
   // high: how a pair that something may occlude gets its visibility: "rays" (Embree, `samples` per
   // patch) or "clip" (exact shadow clipping at adaptive Gauss–Legendre points of the smaller patch,
   // `samples` per cell). rays stays the default until the presets are measured with clip (README
-  // "Visibility": clip is 10× as accurate on the open shell, slower on rotated blocks).
+  // "Visibility": on the open shell with blocks clip at 4 points is 12× as accurate as rays at 64
+  // at 0.4 of its time, and 5× the time of rays at 16; the furnished rooms are not yet measured).
   std::string visibility = "rays";
   std::uint32_t seed = 1;    // raycast, high: seed of the jittered samples
   int quadrature_order = 8;  // high: Gauss–Legendre points per piece of the contour integral
