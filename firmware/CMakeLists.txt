@@ -1,6 +1,6 @@
 # Target-independent firmware: the solver core (and, later, the session). Built the same way for
 # the host (emulator board, tests) and for every cross-compiled board.
-add_library(radbake_solver STATIC solver/southwell.cpp)
+add_library(radbake_solver STATIC solver/southwell.cpp solver/gather.cpp)
 add_library(radbake::solver ALIAS radbake_solver)
 target_include_directories(radbake_solver PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(radbake_solver PUBLIC radbake_shared)
@@ -24,10 +24,10 @@ target_link_libraries(radbake_board_loop INTERFACE radbake_session)
 # No floating point in the firmware (solver, session, protocol): on an x86 host, -mgeneral-regs-only turns any float or
 # double operation into a compile error, so building this object library is the check.
 if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64|i.86")
-  add_library(radbake_solver_float_check OBJECT solver/southwell.cpp session/session.cpp
+  add_library(radbake_solver_float_check OBJECT solver/southwell.cpp solver/gather.cpp session/session.cpp
     ${PROJECT_SOURCE_DIR}/shared/protocol/crc32.cpp ${PROJECT_SOURCE_DIR}/shared/protocol/cobs.cpp
     ${PROJECT_SOURCE_DIR}/shared/protocol/frame.cpp ${PROJECT_SOURCE_DIR}/shared/protocol/messages.cpp
-    ${PROJECT_SOURCE_DIR}/shared/protocol/hid_report.cpp
+    ${PROJECT_SOURCE_DIR}/shared/protocol/hid_report.cpp ${PROJECT_SOURCE_DIR}/shared/protocol/gather.cpp
     usb/usbd.cpp usb/descriptors.cpp usb/vendor_class.cpp usb/hid_class.cpp)
   target_include_directories(radbake_solver_float_check PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(radbake_solver_float_check PRIVATE radbake_shared)

@@ -7,7 +7,8 @@ add_library(radbake::shared ALIAS radbake_shared)
 target_include_directories(radbake_shared INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/include)
 
 add_library(radbake_protocol STATIC protocol/crc32.cpp protocol/cobs.cpp protocol/frame.cpp protocol/messages.cpp
-                                    protocol/hid_report.cpp)
+                                    protocol/hid_report.cpp
+                                    protocol/gather.cpp)
 add_library(radbake::protocol ALIAS radbake_protocol)
 target_link_libraries(radbake_protocol PUBLIC radbake_shared)
 radbake_warnings(radbake_protocol)

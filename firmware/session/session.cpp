@@ -284,6 +284,98 @@ void on_read_result(Session& s, const protocol::Frame& f) {
   send(s, MessageType::result, f.header.sequence, 0, out, w.size());
 }
 
+// ---- GATHER (protocol/gather.h): element rows in, element radiosities out, nothing kept per element.
+
+// Feeds a record's body (count entries from offset) to the accumulator in chunks, dense or zero runs.
+GatherError gather_body(Session& s, const protocol::GatherRecord& rec, uint16_t offset, uint16_t count) {
+  const GatherSource source = gather_source(s.solver);
+  constexpr uint16_t kChunk = 32;
+  uint16_t chunk[kChunk];
+  uint16_t filled = 0;
+  uint16_t at = offset;
+  const auto flush = [&]() {
+    const GatherError e = gather_add(s.gather, source, at, chunk, filled);
+    at = static_cast<uint16_t>(at + filled);
+    filled = 0;
+    return e;
+  };
+  const auto put = [&](uint16_t m) {
+    chunk[filled++] = m;
+    return filled == kChunk ? flush() : GatherError::none;
+  };
+  if (!rec.zero_runs) {
+    if (rec.body_bytes != 2u * count) return GatherError::bad_row;
+    for (uint16_t k = 0; k < count; ++k)
+      if (const GatherError e = put(protocol::load_u16(rec.body + 2u * k)); e != GatherError::none) return e;
+    return flush();
+  }
+  protocol::ZeroRunReader records(rec.body, rec.body_bytes, count);
+  protocol::ZeroRunRecord record{};
+  while (records.next(&record)) {  // at most count entries in all, the reader's guarantee
+    for (uint8_t z = 0; z < record.zeros; ++z)
+      if (const GatherError e = put(0); e != GatherError::none) return e;
+    for (uint8_t l = 0; l < record.literal_count; ++l)
+      if (const GatherError e = put(protocol::load_u16(record.literals + 2u * l)); e != GatherError::none) return e;
+  }
+  if (!records.complete()) return GatherError::bad_row;
+  return flush();
+}
+
+ErrorCode gather_error_code(GatherError e) {
+  return e == GatherError::out_of_order ? ErrorCode::out_of_order : ErrorCode::bad_column;
+}
+
+void on_gather(Session& s, const protocol::Frame& f) {
+  const uint16_t seq = f.header.sequence;
+  if (s.state != TargetState::done) return send_error(s, seq, ErrorCode::bad_state, 0, static_cast<uint32_t>(s.state));
+  protocol::GatherReader reader(f.payload, f.header.length, s.channel_count);
+  protocol::GatherHeader h{};
+  if (!reader.header(&h)) return send_error(s, seq, ErrorCode::bad_length);
+  const uint16_t n = s.patch_count;
+  const uint16_t most = protocol::gathered_rows_per_payload(s.memory.max_payload, s.channel_count);
+  if (h.rows == 0 || h.rows > most || h.first > 0xFFFFFFFFu - h.rows)
+    return send_error(s, seq, ErrorCode::out_of_range, h.rows, most);
+  if (h.count == 0 || h.offset >= n || h.count > n - h.offset) return send_error(s, seq, ErrorCode::out_of_range, h.offset);
+  if (h.rows > 1 && (h.offset != 0 || h.count != n)) return send_error(s, seq, ErrorCode::bad_value, 1);
+  protocol::WireWriter w(s.payload, sizeof s.payload);
+  const protocol::GatheredHeader placeholder{h.first, h.rows, 0, s.channel_count, 0};
+  uint8_t head[protocol::kGatheredHeaderBytes];
+  protocol::encode(placeholder, head, sizeof head);
+  w.bytes(head, sizeof head);  // rewritten below with the outcome
+  uint32_t saturations = 0;
+  bool complete = false;
+  for (uint16_t k = 0; k < h.rows; ++k) {
+    protocol::GatherRecord rec{};
+    if (!reader.next(&rec)) return send_error(s, seq, ErrorCode::bad_length, k);
+    if (rec.shift > kColumnShiftMax) return send_error(s, seq, ErrorCode::bad_column, k);
+    const uint32_t element = h.first + k;
+    if (h.offset == 0) {  // a row (again) from its start
+      gather_begin(s.gather, rec.shift);
+      s.gather_element = element;
+      s.gather_open = true;
+    } else if (!s.gather_open || element != s.gather_element || rec.shift != s.gather.shift || h.offset != s.gather.received) {
+      return send_error(s, seq, ErrorCode::out_of_order, h.offset, s.gather_open ? s.gather.received : 0);
+    }
+    if (const GatherError e = gather_body(s, rec, h.offset, h.count); e != GatherError::none) {
+      s.gather_open = false;
+      return send_error(s, seq, gather_error_code(e), k);
+    }
+    complete = s.gather.received == n;
+    if (!complete) continue;  // one row in pieces: the next piece continues it
+    uint32_t radiosity[kMaxChannels];
+    if (const GatherError e = gather_finish(s.gather, gather_source(s.solver), rec.reflectance, rec.emission, radiosity,
+                                            &saturations);
+        e != GatherError::none)
+      return send_error(s, seq, gather_error_code(e), k);
+    s.gather_open = false;
+    for (uint8_t c = 0; c < s.channel_count; ++c) w.u32(radiosity[c]);
+  }
+  if (!reader.done()) return send_error(s, seq, ErrorCode::bad_length, h.rows);
+  const protocol::GatheredHeader out{h.first, h.rows, static_cast<uint8_t>(complete ? 1 : 0), s.channel_count, saturations};
+  protocol::encode(out, s.payload, sizeof s.payload);
+  send(s, MessageType::gathered, seq, 0, s.payload, complete ? w.size() : protocol::kGatheredHeaderBytes);
+}
+
 void on_hello(Session& s, const protocol::Frame& f) {
   uint16_t version = 0;
   if (!protocol::decode_hello(f.payload, f.header.length, &version))
@@ -310,6 +402,7 @@ void on_frame(Session& s, const protocol::Frame& f) {
     case MessageType::solve: return on_solve(s, f);
     case MessageType::status: return send_status(s, h.sequence);
     case MessageType::read_result: return on_read_result(s, f);
+    case MessageType::gather: return on_gather(s, f);
     default: return send_error(s, h.sequence, ErrorCode::unknown_type, h.type);
   }
 }

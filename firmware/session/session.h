@@ -14,7 +14,9 @@
 #include <stdint.h>
 
 #include "radbake/protocol/frame.h"
+#include "radbake/protocol/gather.h"
 #include "radbake/protocol/messages.h"
+#include "solver/gather.h"
 #include "solver/southwell.h"
 
 namespace radbake::fw {
@@ -84,10 +86,16 @@ struct Session {
   SolveLimits limits;
   Solver solver;
 
+  // GATHER (protocol/gather.h): the row in progress when one comes in pieces; nothing else is kept
+  // per element.
+  GatherAccumulator gather;
+  uint32_t gather_element;
+  bool gather_open;
+
   bool answered;  // an answer is cached for last_sequence
   uint16_t last_sequence;
   size_t answer_bytes;
-  uint8_t payload[64];                                                            // small answers are built here before framing
+  uint8_t payload[protocol::kGatheredPayloadMax];  // small answers (and GATHERED) are built here before framing
   uint8_t refusal[protocol::frame_wire_bytes(sizeof(protocol::ErrorReply) + 8)];  // refusals, framed
 };
 

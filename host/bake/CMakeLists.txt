@@ -19,6 +19,7 @@ add_library(radbake_bake STATIC
   quantise_stage.cpp
   link_report.cpp
   solve_stage.cpp
+  element_stage.cpp
   display_lightmap.cpp
   display_stage.cpp
   bake_report.cpp

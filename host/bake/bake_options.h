@@ -33,6 +33,9 @@ struct BakeOptions {
   std::optional<std::string> ff_method;
   std::optional<int> ff_samples, ff_resolution, ff_bits;
   std::optional<std::string> camera;  // "eye,target,up,fov"
+  // Receiving elements per patch side (bake/element_stage.h): the patches shoot, per_side² elements
+  // each receive and are displayed. 1: off, the patches are the elements.
+  int elements = 1;
   // The lightmap (bake/lightmap_settings.h; display only): texels per scene unit, the largest
   // page side, and the layout ("atlas" or "scene").
   std::optional<double> texels_per_unit;

@@ -106,6 +106,10 @@ void add_bake_command(CLI::App& app) {
       ->check(CLI::Range(1, 4096));
   cmd->add_option("--ff-resolution", o->bake.ff_resolution, "hemicube: pixels across the top face")->check(CLI::Range(2, 4096));
   cmd->add_option("--ff-bits", o->bake.ff_bits, "Form-factor mantissa bits: 8, 12 or 16")->check(CLI::IsMember({8, 12, 16}));
+  cmd->add_option(
+         "--elements", o->bake.elements,
+         "Receiving elements per patch side: patches shoot, K x K elements each receive (a final gather) and are shown; 1: off")
+      ->check(CLI::Range(1, 16));
   cmd->add_option("--camera", o->bake.camera, "View: eye,target,up,fov (9 coordinates and degrees), e.g. 0,1,4,0,1,0,0,1,0,40");
   cmd->add_option("--texels-per-unit", o->bake.texels_per_unit,
                   "Lightmap texels per scene unit (default: 256 across the scene's extent, at least 4 across a patch)");

@@ -7,12 +7,23 @@
 #include <string>
 
 namespace radbake {
-namespace {
 
 std::uint16_t quantise_reflectance(double rho) {
   const double q = std::nearbyint(rho * kReflectanceOneQ16);
   return static_cast<std::uint16_t>(std::min(q, static_cast<double>(kReflectanceMaxQ16)));
 }
+
+// The largest binary point (≤ kColumnShiftMax) at which the column's largest factor still rounds
+// into `bits` bits: relative precision for small factors, whatever the column's magnitude. A
+// factor of (nearly) 1 gets bits − 1, so that 1 itself is exact rather than clamped.
+std::uint8_t column_shift(double largest, int bits) {
+  const double top = std::ldexp(1.0, bits) - 0.5;
+  int shift = bits - 1;
+  while (shift < kColumnShiftMax && largest * std::ldexp(1.0, shift + 1) < top) ++shift;
+  return static_cast<std::uint8_t>(shift);
+}
+
+namespace {
 
 // Integer areas with Σ ≤ kAreaTotalMax; n/2 of rounding room keeps the sum under the limit.
 std::vector<std::uint32_t> quantise_areas(const RadiosityProblem& p, double& scale) {
@@ -27,16 +38,6 @@ std::vector<std::uint32_t> quantise_areas(const RadiosityProblem& p, double& sca
     q[i] = static_cast<std::uint32_t>(v);
   }
   return q;
-}
-
-// The largest binary point (≤ kColumnShiftMax) at which the column's largest factor still rounds
-// into `bits` bits: relative precision for small factors, whatever the column's magnitude. A
-// factor of (nearly) 1 gets bits − 1, so that 1 itself is exact rather than clamped.
-std::uint8_t column_shift(double largest, int bits) {
-  const double top = std::ldexp(1.0, bits) - 0.5;
-  int shift = bits - 1;
-  while (shift < kColumnShiftMax && largest * std::ldexp(1.0, shift + 1) < top) ++shift;
-  return static_cast<std::uint8_t>(shift);
 }
 
 // One column's account, in area units × F (not yet divided by anything).

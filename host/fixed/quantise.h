@@ -61,6 +61,13 @@ struct QuantisedScene {
   double form_factor(int i, int j) const;  // the quantised F_ij as a double, exactly
 };
 
+// Q0.16 reflectance: the nearest representable value, at most kReflectanceMaxQ16 (below 1).
+std::uint16_t quantise_reflectance(double rho);
+
+// The largest binary point (≤ kColumnShiftMax) at which a column's or row's largest factor still
+// rounds into `bits` bits.
+std::uint8_t column_shift(double largest, int bits);
+
 // Throws std::invalid_argument for a malformed problem or options (naming what is wrong), and
 // std::domain_error when the scene cannot be represented: more than 65535 patches, a patch too
 // small against the scene's total area, or ρ_i·r_i ≥ 1 (the solve could diverge).

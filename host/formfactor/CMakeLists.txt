@@ -13,7 +13,7 @@ add_subdirectory(hemicube)
 add_subdirectory(raycast)
 add_subdirectory(high)
 
-add_library(radbake_formfactor STATIC from_mesh.cpp exact_matrix.cpp matrix_stats.cpp cache.cpp method.cpp cull.cpp)
+add_library(radbake_formfactor STATIC from_mesh.cpp exact_matrix.cpp matrix_stats.cpp cache.cpp method.cpp cull.cpp element_rows.cpp)
 add_library(radbake::formfactor ALIAS radbake_formfactor)
 radbake_host_include_root(radbake_formfactor formfactor)
 target_link_libraries(radbake_formfactor PUBLIC radbake_scene radbake_ff_exact radbake_ff_hemicube radbake_ff_raycast radbake_ff_high radbake_io glm::glm

@@ -32,6 +32,7 @@ add_library(radbake_scene STATIC
   triangle_refine.cpp
   surface_quads.cpp
   mesher.cpp
+  elements.cpp
 )
 add_library(radbake::scene ALIAS radbake_scene)
 radbake_host_include_root(radbake_scene scene)

@@ -8,6 +8,7 @@ radbake_host_library(target
   retransmit_timer.cpp
   link_damage.cpp
   remote_solve.cpp
+  remote_gather.cpp
   qemu_target.cpp
   instruction_counts.cpp
   counts_file.cpp

@@ -13,11 +13,13 @@ const char* message_type_name(MessageType type) {
     case MessageType::solve: return "SOLVE";
     case MessageType::status: return "STATUS";
     case MessageType::read_result: return "READ_RESULT";
+    case MessageType::gather: return "GATHER";
     case MessageType::hello_reply: return "HELLO_REPLY";
     case MessageType::ok: return "OK";
     case MessageType::error: return "ERROR";
     case MessageType::status_reply: return "STATUS_REPLY";
     case MessageType::result: return "RESULT";
+    case MessageType::gathered: return "GATHERED";
   }
   return "unknown";
 }

@@ -18,8 +18,9 @@ std::vector<std::string> names(Phase phase) {
 }
 
 TEST(BakeStages, TheBuiltInStagesRunInTheirPhasesInOrder) {
-  EXPECT_EQ(names(Phase::prepare), (std::vector<std::string>{"load", "mesh"}));
-  EXPECT_EQ(names(Phase::solve), (std::vector<std::string>{"capacity", "form_factors", "quantise", "solve"}));
+  EXPECT_EQ(names(Phase::prepare), (std::vector<std::string>{"load", "mesh", "elements"}));
+  EXPECT_EQ(names(Phase::solve),
+            (std::vector<std::string>{"capacity", "form_factors", "element_rows", "quantise", "solve", "gather"}));
   EXPECT_EQ(names(Phase::display), (std::vector<std::string>{"display"}));
   EXPECT_NO_THROW(check_stages(registered_stages()));
 }

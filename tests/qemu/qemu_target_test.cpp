@@ -17,6 +17,7 @@
 #include "radbake/protocol/frame.h"
 #include "analytic/analytic_scenes.h"
 #include "target/emulator_transport.h"
+#include "target/remote_gather.h"
 #include "target/remote_solve.h"
 
 namespace radbake {
@@ -195,6 +196,42 @@ TEST(QemuTarget, UnknownBoardsAndMissingImagesAreRefusedByName) {
   } catch (const TransportError& e) {
     EXPECT_EQ(e.kind(), TransportError::Kind::not_found);
     EXPECT_NE(std::string(e.what()).find("cmake --preset qemu-m3"), std::string::npos) << e.what();
+  }
+}
+
+// The final gather of a two-level solve (protocol/gather.h) on each image: bit-identical to the
+// emulator's with the same capacity: rows of 260 patches go whole on the M3 (1,024-byte payload,
+// as zero runs) and in pieces on the M0 (512).
+TEST(QemuTarget, EachImageGathersElementRowsBitIdenticallyToTheEmulator) {
+  for (const Case& c : kCases) {
+    SKIP_WITHOUT(c.board);
+    const QuantisedScene q = quantise(asymmetric_scene(260, 1, 2));
+    QuantisedRows rows;
+    rows.element_count = 40;
+    rows.patch_count = q.patch_count;
+    rows.channel_count = 1;
+    for (std::uint32_t e = 0; e < rows.element_count; ++e) {
+      rows.shift.push_back(static_cast<std::uint8_t>(20 + e % 5));
+      rows.reflectance.push_back(static_cast<std::uint16_t>(0xFFBE - 97 * e));  // from ρ 0.999 down
+      rows.emission.push_back(e % 3 == 0 ? 1000u * e : 0u);
+      for (std::uint16_t s = 0; s < rows.patch_count; ++s)
+        rows.mantissa.push_back(static_cast<std::uint16_t>((s * 7 + e) % 5 == 0 ? 0 : (s * 131 + e * 17) % 4000));
+    }
+    GatherResult expected;
+    {
+      EmulatorTransport emulator({"--profile", c.profile});
+      TargetLink link(emulator);
+      link.handshake();
+      solve_on_target(link, q, TargetMode::automatic, options());
+      expected = gather_on_target(link, rows);
+    }
+    QemuMachine machine(QemuTarget{c.board});
+    TargetLink link(machine);
+    link.handshake();
+    solve_on_target(link, q, TargetMode::automatic, options());
+    const GatherResult got = gather_on_target(link, rows);
+    EXPECT_EQ(got.radiosity_lsb, expected.radiosity_lsb) << c.board;
+    EXPECT_EQ(got.saturations, expected.saturations) << c.board;
   }
 }
 

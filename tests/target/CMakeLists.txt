@@ -3,5 +3,5 @@
 # reading of the images' instruction counters.
 radbake_test_binary(target
   SOURCES target_link_test.cpp link_adaptation_test.cpp noisy_link_test.cpp hostile_target_test.cpp remote_solve_test.cpp
-          instruction_counts_test.cpp scene_capacity_test.cpp
+          instruction_counts_test.cpp scene_capacity_test.cpp remote_gather_test.cpp
   LINKS radbake_target radbake_analytic radbake_ff_raycast radbake_test_support)

@@ -14,6 +14,8 @@
 //   SOLVE          → STATUS        start (or restart after new PATCHES) with tolerance and shot limit
 //   STATUS         → STATUS        progress: state, shooter wanted, shots, powers, saturations
 //   READ_RESULT    → RESULT        a run of radiosity values
+//   GATHER         → GATHERED      after a solve, element rows to the patches: the elements'
+//                                  radiosities back (protocol/gather.h)
 //   anything bad   → ERROR         code and detail; nothing was acted on
 #pragma once
 
@@ -23,7 +25,8 @@
 namespace radbake::protocol {
 
 // 2: COLUMN runs may carry their zeros as counts (kColumnZeroRuns).
-inline constexpr uint16_t kProtocolVersion = 2;
+// 3: GATHER / GATHERED (the final gather of a two-level solve, protocol/gather.h).
+inline constexpr uint16_t kProtocolVersion = 3;
 inline constexpr size_t kTargetNameBytes = 16;
 inline constexpr uint16_t kNoPatch = 0xFFFF;  // "none" where a patch index is expected
 
@@ -35,11 +38,13 @@ enum class MessageType : uint8_t {
   solve = 0x05,
   status = 0x06,
   read_result = 0x07,
+  gather = 0x08,
   hello_reply = 0x81,
   ok = 0x82,
   error = 0x83,
   status_reply = 0x84,
   result = 0x85,
+  gathered = 0x86,
 };
 
 // The protocol's name for a type, as this header's comments and the host's messages spell it:
