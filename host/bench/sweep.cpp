@@ -88,6 +88,15 @@ Sweep make_sweep(bool quick) {
     s.points.push_back(p);
   }
   s.points.push_back(double_solver_point());
+  // The two-level solve (--elements K, bake/element_stage.h): coarse patches shoot, K × K elements
+  // each receive by a final gather; extent/8 with 2 × 2 has normal's element count.
+  for (const auto& [per_extent, k] : {std::pair{8, 2}, std::pair{8, 3}, std::pair{6, 3}}) {
+    const std::string n = std::to_string(per_extent), kk = std::to_string(k);
+    SweepPoint p = point("elements-" + kk + "-extent-" + n, "elements", kk + " x " + kk + ", extent/" + n,
+                         {"--quality", "normal", "--elements", kk});
+    p.patches_per_extent = per_extent;
+    s.points.push_back(p);
+  }
   // The solve on a Cortex-M3 under QEMU, its instructions counted: extent/4 (153 patches on the
   // Cornell box) is resident in the M3's 56 KiB arena and takes about 8 s at QEMU's UART speed.
   SweepPoint m3 = point("target-qemu-m3", "target", "qemu:m3, extent/4",
