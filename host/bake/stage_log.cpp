@@ -18,7 +18,7 @@ std::vector<std::string> StageLog::ran() const {
 std::vector<std::string> StageLog::reused() const {
   std::vector<std::string> names;
   for (const StageEntry& e : entries)
-    if (!e.ran) names.push_back(e.stage);
+    if (!e.ran && e.note.rfind(kStageOffNote, 0) != 0) names.push_back(e.stage);
   return names;
 }
 

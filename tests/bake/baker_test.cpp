@@ -124,9 +124,7 @@ TEST(Bake, AViewChangeRunsOnlyTheDisplay) {
   o.camera = "278,273,-800,278,273,0,0,1,0,39";
   const BakeResult r = Baker().bake(o);
   EXPECT_EQ(r.report.stages.ran(), (std::vector<std::string>{"load", "mesh", "display"}));
-  // The two-level stages, off here, are not run either (bake/element_stage.h).
-  EXPECT_EQ(r.report.stages.reused(),
-            (std::vector<std::string>{"elements", "capacity", "form_factors", "element_rows", "quantise", "solve", "gather"}));
+  EXPECT_EQ(r.report.stages.reused(), (std::vector<std::string>{"capacity", "form_factors", "quantise", "solve"}));
   EXPECT_EQ(radiosity_of(o.out), first);
   EXPECT_EQ(r.report.solve.shots, solved.report.solve.shots);  // carried over from the bake that solved
   EXPECT_EQ(r.report.to_json()["solve"], solved.report.to_json()["solve"]);

@@ -206,6 +206,9 @@ TEST(QemuTarget, EachImageGathersElementRowsBitIdenticallyToTheEmulator) {
   for (const Case& c : kCases) {
     SKIP_WITHOUT(c.board);
     const QuantisedScene q = quantise(asymmetric_scene(260, 1, 2));
+    // The gather is what is compared: a short solve (the same on both sides) gives it radiosities.
+    RemoteSolveOptions gather_solve = options();
+    gather_solve.tolerance = 3e-2;
     QuantisedRows rows;
     rows.element_count = 40;
     rows.patch_count = q.patch_count;
@@ -222,13 +225,13 @@ TEST(QemuTarget, EachImageGathersElementRowsBitIdenticallyToTheEmulator) {
       EmulatorTransport emulator({"--profile", c.profile});
       TargetLink link(emulator);
       link.handshake();
-      solve_on_target(link, q, TargetMode::automatic, options());
+      solve_on_target(link, q, TargetMode::automatic, gather_solve);
       expected = gather_on_target(link, rows);
     }
     QemuMachine machine(QemuTarget{c.board});
     TargetLink link(machine);
     link.handshake();
-    solve_on_target(link, q, TargetMode::automatic, options());
+    solve_on_target(link, q, TargetMode::automatic, gather_solve);
     const GatherResult got = gather_on_target(link, rows);
     EXPECT_EQ(got.radiosity_lsb, expected.radiosity_lsb) << c.board;
     EXPECT_EQ(got.saturations, expected.saturations) << c.board;

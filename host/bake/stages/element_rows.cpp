@@ -8,12 +8,14 @@
 #include "bake/resolved_settings.h"
 #include "bake/scene_stage.h"
 #include "bake/stage.h"
+#include "bake/stage_log.h"
 
 namespace radbake::bake {
 namespace {
 
 StageOutcome element_rows_stage(BakeContext& ctx) {
-  if (!ctx.artefacts.has<ElementedScene>()) return {.ran = false, .note = "off: the patches are the elements"};
+  if (!ctx.artefacts.has<ElementedScene>())
+    return {.ran = false, .note = std::string(kStageOffNote) + "the patches are the elements"};
   const BakeOptions& o = ctx.options;
   const MeshedScene& meshed = ctx.artefacts.get<MeshedScene>();
   const ElementedScene& elements = ctx.artefacts.get<ElementedScene>();
@@ -28,7 +30,11 @@ StageOutcome element_rows_stage(BakeContext& ctx) {
 }
 
 // Its report part is the gather stage's ("elements").
-std::optional<std::string> reuse(BakeReport&, const nlohmann::json&) { return "reused with the solve"; }
+// Off in a folder baked without elements (the same solve key means the same setting now).
+std::optional<std::string> reuse(BakeReport&, const nlohmann::json& previous) {
+  if (!previous.contains("elements")) return std::string(kStageOffNote) + "the patches are the elements";
+  return "reused with the solve";
+}
 
 const StageRegistration kRegistered{
     {.name = "element_rows", .phase = Phase::solve, .order = 250, .run = element_rows_stage, .reuse = reuse}};

@@ -4,6 +4,7 @@
 #include "bake/element_stage.h"
 #include "bake/scene_stage.h"
 #include "bake/stage.h"
+#include "bake/stage_log.h"
 #include "io/fnv1a.h"
 
 namespace radbake::bake {
@@ -11,7 +12,7 @@ namespace {
 
 StageOutcome elements(BakeContext& ctx) {
   const int k = ctx.options.elements;
-  if (k == 1) return {.ran = false, .note = "off: the patches are the elements"};
+  if (k == 1) return {.ran = false, .note = std::string(kStageOffNote) + "the patches are the elements"};
   const ElementedScene& e = ctx.artefacts.put(run_element_stage(ctx.artefacts.get<MeshedScene>().mesh, k));
   GeometryKey& key = ctx.artefacts.get_mutable<GeometryKey>();
   Fnv1a h;

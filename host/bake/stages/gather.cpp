@@ -12,12 +12,14 @@
 #include "bake/solve_stage.h"
 #include "target/remote_gather.h"
 #include "bake/stage.h"
+#include "bake/stage_log.h"
 
 namespace radbake::bake {
 namespace {
 
 StageOutcome gather(BakeContext& ctx) {
-  if (!ctx.artefacts.has<ElementedScene>()) return {.ran = false, .note = "off: the patches are the elements"};
+  if (!ctx.artefacts.has<ElementedScene>())
+    return {.ran = false, .note = std::string(kStageOffNote) + "the patches are the elements"};
   const auto start = std::chrono::steady_clock::now();
   const BakeOptions& o = ctx.options;
   const scene::Scene& scene = ctx.artefacts.get<LoadedScene>().scene;
@@ -103,7 +105,8 @@ void key(const BakeContext& ctx, Fnv1a& h) { h.value(ctx.options.elements); }
 
 // A folder baked without elements has no section; with them, the same solve key means it has one.
 std::optional<std::string> reuse(BakeReport& report, const nlohmann::json& previous) {
-  if (previous.contains("elements")) report.sections.by_key["elements"] = previous.at("elements");
+  if (!previous.contains("elements")) return std::string(kStageOffNote) + "the patches are the elements";
+  report.sections.by_key["elements"] = previous.at("elements");
   return "reused with the solve";
 }
 
