@@ -9,6 +9,7 @@ radbake_host_library(target
   link_damage.cpp
   remote_solve.cpp
   column_window.cpp
+  remote_gather.cpp
   qemu_target.cpp
   instruction_counts.cpp
   counts_file.cpp
