@@ -77,7 +77,8 @@ bool decode(const uint8_t* in, size_t size, GatheredHeader* m);  // the header; 
 // Rows of `channels` whose GATHERED a target with this max_payload can answer in one frame.
 constexpr uint16_t gathered_rows_per_payload(size_t max_payload, uint8_t channels) {
   const size_t payload = max_payload < kGatheredPayloadMax ? max_payload : kGatheredPayloadMax;
-  return payload <= kGatheredHeaderBytes ? 0 : static_cast<uint16_t>((payload - kGatheredHeaderBytes) / (4u * channels));
+  if (payload <= kGatheredHeaderBytes) return 0;
+  return static_cast<uint16_t>((payload - kGatheredHeaderBytes) / (4u * channels));
 }
 
 }  // namespace radbake::protocol
