@@ -10,6 +10,7 @@ option(RADBAKE_BUILD_HOST "Build the host tool and library" ON)
 option(RADBAKE_BUILD_TESTS "Build the tests" ON)
 option(RADBAKE_BUILD_BENCHMARKS "Build the Google Benchmark targets" ON)
 option(RADBAKE_BUILD_FUZZERS "Build the libFuzzer targets (clang)" OFF)
+option(RADBAKE_UNITY_BUILD "Compile the host's and the tests' files in batches (unity build)" ON)
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(RadbakeWarnings)
@@ -24,6 +25,15 @@ add_subdirectory(firmware)
 add_subdirectory(boards)
 
 if(RADBAKE_BUILD_HOST)
+  # The host's libraries, the tests and the benchmarks are compiled in batches of 16 files (unity
+  # build; a test folder whose files still repeat each other's local names opts out), not
+  # firmware/ and boards/, whose stack bound reads each function's .su beside its own object. Most of
+  # a host file's compile time is the same headers (nlohmann-json, GLM) instantiated again: under the
+  # sanitizers host/bake's files take 41 s of CPU in two batches where they took 110 s one by one,
+  # and CI builds everything twice on two cores. So a name in one file's anonymous namespace must not
+  # repeat another's in its library: where two files need the same helper, one header serves both.
+  set(CMAKE_UNITY_BUILD ${RADBAKE_UNITY_BUILD})
+  set(CMAKE_UNITY_BUILD_BATCH_SIZE 16)
   if(RADBAKE_BUILD_TESTS)
     # Before host/, although its folders register no tests since they moved to tests/: CMake writes
     # each folder's CTestTestfile only where testing is on, so a build tree from before the move
@@ -31,11 +41,11 @@ if(RADBAKE_BUILD_HOST)
     enable_testing()
   endif()
   add_subdirectory(host)
-  if(RADBAKE_BUILD_TESTS)
-    add_subdirectory(tests)
-  endif()
   if(RADBAKE_BUILD_BENCHMARKS)
     add_subdirectory(bench)
+  endif()
+  if(RADBAKE_BUILD_TESTS)
+    add_subdirectory(tests)
   endif()
 endif()
 

@@ -14,7 +14,7 @@
 namespace radbake::bench {
 namespace {
 
-const QuantisedScene& cornell_box(int patch_size) {
+const QuantisedScene& quantised_cornell_box(int patch_size) {
   static std::map<int, QuantisedScene> computed;
   auto it = computed.find(patch_size);
   if (it == computed.end()) it = computed.emplace(patch_size, quantise(cornell_box_problem(patch_size))).first;
@@ -24,7 +24,7 @@ const QuantisedScene& cornell_box(int patch_size) {
 // arg 0: bytes damaged each way, per 10^5 (3: 0.03 %, 30: 0.3 %), split between flips, drops and
 // duplicates; arg 1: patch size in mm (100: resident, 70: streaming).
 void BM_NoisyLinkSolve(benchmark::State& state) {
-  const QuantisedScene& q = cornell_box(static_cast<int>(state.range(1)));
+  const QuantisedScene& q = quantised_cornell_box(static_cast<int>(state.range(1)));
   const TargetMode mode = state.range(1) >= 100 ? TargetMode::resident : TargetMode::streaming;
   const double rate = static_cast<double>(state.range(0)) * 1e-5;
   RemoteSolveOptions options;

@@ -41,5 +41,7 @@ target_include_directories(radbake_bake_stages PRIVATE ${PROJECT_BINARY_DIR}/inc
 target_link_libraries(radbake_bake_stages PRIVATE radbake_target radbake_formfactor radbake_scene radbake_fixed radbake_io
                       nlohmann_json::nlohmann_json radbake_display radbake_lightmap radbake_render radbake_export radbake_image)
 target_compile_features(radbake_bake_stages PRIVATE cxx_std_20)
+# One object per stage, not a unity batch: every stage file names its parts alike (kRegistered, reuse).
+set_target_properties(radbake_bake_stages PROPERTIES UNITY_BUILD OFF)
 radbake_warnings(radbake_bake_stages)
 target_sources(radbake_bake INTERFACE $<TARGET_OBJECTS:radbake_bake_stages>)

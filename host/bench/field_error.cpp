@@ -14,16 +14,16 @@ namespace radbake::bench {
 
 namespace {
 
-struct SurfaceMean {
+struct SurfaceSum {
   double area = 0;
   glm::dvec3 weighted{0};
   glm::dvec3 mean() const { return weighted / area; }
 };
 
-std::map<int, SurfaceMean> surface_means(const PatchField& field) {
-  std::map<int, SurfaceMean> means;
+std::map<int, SurfaceSum> sums_by_surface(const PatchField& field) {
+  std::map<int, SurfaceSum> means;
   for (const PatchSample& p : field) {
-    SurfaceMean& m = means[p.surface];
+    SurfaceSum& m = means[p.surface];
     m.area += p.area;
     m.weighted += p.area * p.radiosity;
   }
@@ -56,8 +56,8 @@ FieldError field_error(const PatchField& field, const PatchField& reference) {
   std::map<int, std::vector<const PatchSample*>> by_surface;
   for (const PatchSample& p : field) by_surface[p.surface].push_back(&p);
 
-  const std::map<int, SurfaceMean> means = surface_means(field);
-  const std::map<int, SurfaceMean> reference_means = surface_means(reference);
+  const std::map<int, SurfaceSum> means = sums_by_surface(field);
+  const std::map<int, SurfaceSum> reference_means = sums_by_surface(reference);
   const glm::dvec3 negligible(floor);
   RelativeErrors surfaces;
   for (const auto& [surface, ref] : reference_means) {

@@ -1,6 +1,14 @@
 #include "flash/flash_error.h"
 
+#include <cstdio>
+
 namespace radbake::flash {
+
+std::string hex(std::uint32_t v) {
+  char text[16];
+  std::snprintf(text, sizeof text, "0x%08x", v);
+  return text;
+}
 
 std::string_view flash_error_name(FlashError::Kind kind) {
   switch (kind) {

@@ -2,6 +2,7 @@
 // saying what happened, where, and what the board's flash holds now.
 #pragma once
 
+#include <cstdint>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -28,6 +29,9 @@ class FlashError : public std::runtime_error {
  private:
   Kind kind_;
 };
+
+// "0x10002000": an address or a word as the messages print it.
+std::string hex(std::uint32_t v);
 
 // "verify_mismatch", ...: what the CLI prints before the message.
 std::string_view flash_error_name(FlashError::Kind kind);

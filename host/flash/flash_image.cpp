@@ -12,12 +12,6 @@ namespace {
 
 using picoboot::kSectorBytes;
 
-std::string hex(std::uint32_t v) {
-  char text[16];
-  std::snprintf(text, sizeof text, "0x%08x", v);
-  return text;
-}
-
 }  // namespace
 
 void flash_image(PicobootClient& client, std::uint32_t address, std::span<const std::uint8_t> image,

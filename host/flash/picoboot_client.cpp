@@ -1,21 +1,10 @@
 #include "flash/picoboot_client.h"
 
-#include <cstdio>
 #include <string>
 
 #include "flash/flash_error.h"
 
 namespace radbake::flash {
-namespace {
-
-std::string hex(std::uint32_t v) {
-  char text[16];
-  std::snprintf(text, sizeof text, "0x%08x", v);
-  return text;
-}
-
-}  // namespace
-
 void PicobootClient::fail(const picoboot::Command& command, std::uint32_t address, LinkResult result, const char* stage) {
   std::string what = std::string(picoboot::command_name(command.id));
   if (command.transfer_length > 0 || command.id == picoboot::CommandId::flash_erase) what += " at " + hex(address);

@@ -1,6 +1,5 @@
 #include "flash/uf2_image.h"
 
-#include <cstdio>
 #include <fstream>
 #include <iterator>
 
@@ -34,12 +33,6 @@ std::uint32_t crc32_mpeg2(std::span<const std::uint8_t> data) {
 
 [[noreturn]] void bad(const std::string& name, const std::string& what) {
   throw FlashError(FlashError::Kind::bad_image, name + ": " + what);
-}
-
-std::string hex(std::uint32_t v) {
-  char text[16];
-  std::snprintf(text, sizeof text, "0x%08x", v);
-  return text;
 }
 
 }  // namespace

@@ -7,14 +7,11 @@
 #include <glm/glm.hpp>
 
 #include "scene/polygon.h"
+#include "scene/edge_key.h"
 
 namespace radbake::scene {
 
 namespace {
-
-std::uint64_t key_of(int a, int b) {
-  return static_cast<std::uint64_t>(std::min(a, b)) << 32 | static_cast<std::uint32_t>(std::max(a, b));
-}
 
 // Convex and planar (to a millionth of its size) in the surface's plane.
 bool convex_quad(const std::array<int, 4>& q, const std::vector<glm::dvec3>& positions, const glm::dvec3& normal) {
@@ -64,7 +61,7 @@ std::optional<std::vector<std::array<int, 4>>> surface_as_quads(const Surface& s
   for (int f : triangles) {
     const auto& v = surface.faces[static_cast<std::size_t>(f)].vertices;
     for (int e = 0; e < 3; ++e)
-      across[key_of(v[static_cast<std::size_t>(e)], v[static_cast<std::size_t>((e + 1) % 3)])].push_back(f);
+      across[edge_key(v[static_cast<std::size_t>(e)], v[static_cast<std::size_t>((e + 1) % 3)])].push_back(f);
   }
   std::unordered_map<int, bool> paired;
   for (int f : triangles) {
@@ -74,13 +71,14 @@ std::optional<std::vector<std::array<int, 4>>> surface_as_quads(const Surface& s
     const int p = t[static_cast<std::size_t>(e)], q = t[static_cast<std::size_t>((e + 1) % 3)],
               r = t[static_cast<std::size_t>((e + 2) % 3)];
     int partner = -1;
-    for (int g : across[key_of(p, q)]) {
+    for (int g : across[edge_key(p, q)]) {
       if (g != f && !paired[g]) partner = g;
     }
     if (partner < 0) return std::nullopt;
     const auto& u = surface.faces[static_cast<std::size_t>(partner)].vertices;
     const int ue = longest_edge(u, positions);
-    if (key_of(u[static_cast<std::size_t>(ue)], u[static_cast<std::size_t>((ue + 1) % 3)]) != key_of(p, q)) return std::nullopt;
+    if (edge_key(u[static_cast<std::size_t>(ue)], u[static_cast<std::size_t>((ue + 1) % 3)]) != edge_key(p, q))
+      return std::nullopt;
     const int s = u[static_cast<std::size_t>((ue + 2) % 3)];
     const std::array<int, 4> quad{q, r, p, s};  // t is p→q→r, the partner q→p→s
     if (!convex_quad(quad, positions, surface.normal)) return std::nullopt;

@@ -7,13 +7,11 @@
 
 #include <glm/glm.hpp>
 
+#include "scene/edge_key.h"
+
 namespace radbake::scene {
 
 namespace {
-
-std::uint64_t key_of(int a, int b) {
-  return static_cast<std::uint64_t>(std::min(a, b)) << 32 | static_cast<std::uint32_t>(std::max(a, b));
-}
 
 class Refiner {
  public:
@@ -80,13 +78,13 @@ class Refiner {
 
   int edge_index(int t, int a, int b) const {
     for (int e = 0; e < 3; ++e) {
-      if (key_of(vertex(t, e), vertex(t, e + 1)) == key_of(a, b)) return e;
+      if (edge_key(vertex(t, e), vertex(t, e + 1)) == edge_key(a, b)) return e;
     }
     return -1;
   }
 
   int neighbour(int t, int e) const {
-    const auto it = edges_.find(key_of(vertex(t, e), vertex(t, e + 1)));
+    const auto it = edges_.find(edge_key(vertex(t, e), vertex(t, e + 1)));
     if (it == edges_.end()) return -1;
     for (int other : it->second) {
       if (other != t) return other;
@@ -95,18 +93,18 @@ class Refiner {
   }
 
   void link(int t) {
-    for (int e = 0; e < 3; ++e) edges_[key_of(vertex(t, e), vertex(t, e + 1))].push_back(t);
+    for (int e = 0; e < 3; ++e) edges_[edge_key(vertex(t, e), vertex(t, e + 1))].push_back(t);
   }
 
   void unlink(int t) {
     for (int e = 0; e < 3; ++e) {
-      auto& users = edges_[key_of(vertex(t, e), vertex(t, e + 1))];
+      auto& users = edges_[edge_key(vertex(t, e), vertex(t, e + 1))];
       users.erase(std::remove(users.begin(), users.end(), t), users.end());
     }
   }
 
   int midpoint(int a, int b) {
-    const auto [it, added] = midpoints_.emplace(key_of(a, b), static_cast<int>(mesh_.positions.size()));
+    const auto [it, added] = midpoints_.emplace(edge_key(a, b), static_cast<int>(mesh_.positions.size()));
     if (added) {
       mesh_.positions.push_back(0.5 *
                                 (mesh_.positions[static_cast<std::size_t>(a)] + mesh_.positions[static_cast<std::size_t>(b)]));

@@ -9,8 +9,6 @@ namespace {
 
 using protocol::MessageType;
 using protocol::TargetState;
-// Refusals of our frames in a row before the payload budget goes down (as request()'s).
-constexpr int kDamagedBeforeShrink = 3;
 
 bool asking(const protocol::StatusReply& s) { return s.state == TargetState::need_column || s.state == TargetState::solving; }
 
@@ -139,7 +137,7 @@ protocol::StatusReply ColumnWindow::drive(protocol::StatusReply status,
         }
         ++refused;
         silent = 0;
-        if (++damaged_in_row >= kDamagedBeforeShrink) {
+        if (++damaged_in_row >= FrameBudget::kDamagedBeforeShrink) {
           damaged_in_row = 0;
           link_.shrink();  // the runs sent from now on are built at the smaller budget
         }

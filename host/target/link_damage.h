@@ -36,6 +36,9 @@ class FrameBudget {
  public:
   static constexpr std::uint16_t kSmallest = 64;  // holds one record of any run: 4 + 22 bytes of PATCHES, the largest
   static constexpr int kCleanToGrow = 8;
+  // Sends in a row met by damage (refused, or answered damaged) before a request that may be built
+  // smaller is: one damaged frame is chance; three in a row, at any rate worth shrinking for, is not.
+  static constexpr int kDamagedBeforeShrink = 3;
   explicit FrameBudget(std::uint16_t largest = kSmallest) { reset(largest); }
   void reset(std::uint16_t largest);
   std::uint16_t payload() const { return payload_; }

@@ -13,8 +13,6 @@ namespace {
 using protocol::message_type_name;
 using protocol::MessageType;
 constexpr std::size_t kLargestAnswer = 0xFFFF;  // any payload a target may send
-// Sends in a row met by damage before a request that may be built smaller is (link_damage.h).
-constexpr int kDamagedBeforeShrink = 3;
 
 }  // namespace
 
@@ -181,7 +179,7 @@ Answer TargetLink::exchange(MessageType type, const std::vector<std::uint8_t>& p
       ++tally.damaged_answers;
     }
     // A frame that keeps meeting damage may pass smaller: let the caller build it again.
-    if (++damaged_in_row >= kDamagedBeforeShrink && built_for > budget_.smallest()) {
+    if (++damaged_in_row >= FrameBudget::kDamagedBeforeShrink && built_for > budget_.smallest()) {
       damaged_in_row = 0;
       shrink();
       if (budget_.payload() < built_for)

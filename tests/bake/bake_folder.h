@@ -3,11 +3,13 @@
 #pragma once
 
 #include <filesystem>
+#include <fstream>
 #include <optional>
 #include <vector>
 
 #include <glm/vec3.hpp>
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include "bake/bake_options.h"
 #include "bake/bake_state.h"
@@ -35,6 +37,12 @@ inline std::vector<glm::dvec3> radiosity_of(const std::filesystem::path& out) {
     return {};
   }
   return std::move(s->radiosity);
+}
+
+// A JSON file of a bake's folder (report.json, ...), parsed.
+inline nlohmann::json read_json(const std::filesystem::path& p) {
+  std::ifstream in(p);
+  return nlohmann::json::parse(in);
 }
 
 }  // namespace radbake::bake::testing

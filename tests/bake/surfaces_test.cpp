@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "bake/baker.h"
+#include "bake_folder.h"
 #include "test_support.h"
 
 namespace radbake::bake {
@@ -18,11 +19,7 @@ namespace {
 
 using scene::testing::fresh_temp_dir;
 using scene::testing::write_file;
-
-nlohmann::json read_json(const std::filesystem::path& p) {
-  std::ifstream in(p);
-  return nlohmann::json::parse(in);
-}
+using testing::read_json;
 
 // patches.csv's rows by their last column (the quoted surface name): the patches, the surface
 // index they give and their total area.

@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "bake/baker.h"
+#include "bake_folder.h"
 #include "test_support.h"
 #include "texture_files.h"
 
@@ -22,11 +23,7 @@ using scene::testing::fresh_temp_dir;
 using scene::testing::kBlue;
 using scene::testing::kRed;
 using scene::testing::linear;
-
-nlohmann::json read_json(const std::filesystem::path& p) {
-  std::ifstream in(p);
-  return nlohmann::json::parse(in);
-}
+using testing::read_json;
 
 // The floor (u = x / 4: red for x < 2, blue beyond) between a west wall (x = 0) and an east wall
 // (x = 4), under a ceiling that emits white: an open 4 × 4 × 4 room.

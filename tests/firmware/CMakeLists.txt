@@ -1,3 +1,6 @@
+# One object per file (no unity build, CMakeLists.txt): files here still define local helpers of the
+# same name (kPayload); when one shared helper serves them, drop this line.
+set(CMAKE_UNITY_BUILD OFF)
 # The firmware's core on the host: the Southwell solver, the session, the board loop, and the
 # checks that it stays free of floating point and of the heap (each proven able to fail).
 radbake_test_binary(firmware SOURCES southwell_test.cpp session_test.cpp board_loop_test.cpp

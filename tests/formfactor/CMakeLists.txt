@@ -1,3 +1,6 @@
+# One object per file (no unity build, CMakeLists.txt): files here still define local helpers of the
+# same name (at(), under_block()); when one shared helper serves them, drop this line.
+set(CMAKE_UNITY_BUILD OFF)
 # Form factors: the folder's own parts (the cache, culling), then one folder per method. The scene
 # builders in hemicube/ff_test_scenes.h serve every method's tests.
 radbake_test_binary(formfactor SOURCES cache_test.cpp cull_test.cpp element_rows_test.cpp LINKS radbake_formfactor)

@@ -1,3 +1,6 @@
+# One object per file (no unity build, CMakeLists.txt): files here still define local helpers of the
+# same name (box(), refusal()); when one shared helper serves them, drop this line.
+set(CMAKE_UNITY_BUILD OFF)
 # Loading and meshing: the real files under ../shared/scenes read in place, bad files refused by
 # name and line, the mesher's invariants.
 # The scene tests' helpers (where the scenes are, temporary folders, mesh checks) serve the tests of

@@ -1,3 +1,6 @@
+# One object per file (no unity build, CMakeLists.txt): files here still define local helpers of the
+# same name (kReflectance, kCells, solve(), gamma_of()); when one shared helper serves them, drop this line.
+set(CMAKE_UNITY_BUILD OFF)
 # Stability at the extremes (issue 7): each case converges within a bound it derives, or fails
 # with a named reason. Its own binary: some cases run the emulator board, others solve scenes of
 # thousands of patches. Each case prints "[stability] case ..." figures for docs/stability.md.

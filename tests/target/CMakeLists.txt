@@ -1,3 +1,6 @@
+# One object per file (no unity build, CMakeLists.txt): files here still define local helpers of the
+# same name (kTolerance, in_process(), limits(), scene()); when one shared helper serves them, drop this line.
+set(CMAKE_UNITY_BUILD OFF)
 # The host's side of the link (requests, retries, whole-frame faults, byte-level noise and how the
 # link adapts to it) and a solve through it on the emulator board and over TCP and a pty; the
 # reading of the images' instruction counters.

@@ -12,7 +12,7 @@
 namespace radbake::formfactor::exact {
 namespace {
 
-constexpr double kRelativeTolerance = 1e-12;
+constexpr double kPointRelativeTolerance = 1e-12;
 
 // The contour sum for a polygon wholly in front of the point's tangent plane (or on it).
 double contour_sum(const glm::dvec3& point, const glm::dvec3& normal, std::span<const glm::dvec3> polygon) {
@@ -39,7 +39,7 @@ double contour_sum(const glm::dvec3& point, const glm::dvec3& normal, std::span<
 double point_to_polygon(const glm::dvec3& point, const glm::dvec3& normal, const PreparedPolygon& polygon,
                         std::vector<glm::dvec3>& scratch) {
   if (polygon.vertices().size() < 3 || polygon.area() == 0.0) return 0.0;
-  const double tolerance = kRelativeTolerance * std::max(polygon.radius(), glm::length(point - polygon.centre()));
+  const double tolerance = kPointRelativeTolerance * std::max(polygon.radius(), glm::length(point - polygon.centre()));
   if (polygon.plane().signed_distance(point) <= tolerance) return 0.0;
 
   const Plane tangent{normal, glm::dot(normal, point)};

@@ -16,7 +16,7 @@
 namespace radbake::formfactor::exact {
 namespace {
 
-constexpr double kRelativeTolerance = 1e-12;
+constexpr double kPolygonRelativeTolerance = 1e-12;
 
 bool vertex_less(const glm::dvec3& x, const glm::dvec3& y) {
   if (x.x != y.x) return x.x < y.x;
@@ -80,7 +80,7 @@ double area_form_factor(const PreparedPolygon& i_in, const PreparedPolygon& j_in
   if (i.area() == 0.0 || j.area() == 0.0) return 0.0;
 
   const double scale = pair_scale(i, j);
-  const double tolerance = kRelativeTolerance * scale;
+  const double tolerance = kPolygonRelativeTolerance * scale;
   // Each polygon against the other's plane. Coplanar polygons are "on" each other's planes: 0.
   const PlaneSide side_i = plane_side(i.vertices(), j.plane(), tolerance);
   if (side_i == PlaneSide::behind_or_on) return 0.0;
