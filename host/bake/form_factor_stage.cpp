@@ -23,12 +23,43 @@ std::uint64_t form_factor_stage_key(const FormFactorScene& scene, const FormFact
   return form_factor_key(scene, form_factor_method_key(method));
 }
 
-FormFactorStageResult run_form_factor_stage(const scene::PatchMesh& mesh, const FormFactorScene& ff_scene,
-                                            const FormFactorStageOptions& o) {
-  const auto start = std::chrono::steady_clock::now();
+namespace {
+
+FormFactorStageResult keyed(const FormFactorScene& ff_scene, const FormFactorStageOptions& o) {
   FormFactorStageResult r;
   r.method_key = form_factor_method_key(o.method);
   r.key = form_factor_key(ff_scene, r.method_key);
+  return r;
+}
+
+// What every matrix gets, however it was made: its stats, the stage's seconds, the cull.
+void finish(FormFactorStageResult& r, const scene::PatchMesh& mesh, const FormFactorScene& ff_scene,
+            const FormFactorStageOptions& o, std::chrono::steady_clock::time_point start) {
+  r.stats = matrix_stats(ff_scene, r.matrix);
+  r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  if (o.cull) {
+    std::vector<int> patch_surface;
+    for (const scene::Patch& p : mesh.patches) patch_surface.push_back(p.surface);
+    r.cull = cull_unseen_patches(ff_scene, r.matrix, patch_surface);
+  }
+}
+
+}  // namespace
+
+FormFactorStageResult given_form_factor_stage(FormFactorMatrix matrix, CacheOutcome source, const scene::PatchMesh& mesh,
+                                              const FormFactorScene& ff_scene, const FormFactorStageOptions& o) {
+  const auto start = std::chrono::steady_clock::now();
+  FormFactorStageResult r = keyed(ff_scene, o);
+  r.cache = source;
+  r.matrix = std::move(matrix);
+  finish(r, mesh, ff_scene, o, start);
+  return r;
+}
+
+FormFactorStageResult run_form_factor_stage(const scene::PatchMesh& mesh, const FormFactorScene& ff_scene,
+                                            const FormFactorStageOptions& o) {
+  const auto start = std::chrono::steady_clock::now();
+  FormFactorStageResult r = keyed(ff_scene, o);
   const FormFactorCache cache(o.cache_dir.empty() ? FormFactorCache::default_directory() : o.cache_dir);
   std::optional<FormFactorMatrix> cached = o.use_cache ? cache.load(r.key) : std::nullopt;
   r.cache = !o.use_cache ? CacheOutcome::off : cached ? CacheOutcome::hit : CacheOutcome::miss;
@@ -45,14 +76,7 @@ FormFactorStageResult run_form_factor_stage(const scene::PatchMesh& mesh, const 
       }
     }
   }
-  r.stats = matrix_stats(ff_scene, r.matrix);
-  r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-
-  if (o.cull) {
-    std::vector<int> patch_surface;
-    for (const scene::Patch& p : mesh.patches) patch_surface.push_back(p.surface);
-    r.cull = cull_unseen_patches(ff_scene, r.matrix, patch_surface);
-  }
+  finish(r, mesh, ff_scene, o, start);
   return r;
 }
 

@@ -57,6 +57,12 @@ std::uint64_t form_factor_stage_key(const FormFactorScene& scene, const FormFact
 FormFactorStageResult run_form_factor_stage(const scene::PatchMesh& mesh, const FormFactorScene& ff_scene,
                                             const FormFactorStageOptions& options);
 
+// The same result from a matrix made elsewhere (a two-level solve's area mean of its element rows,
+// bake/element_stage.h), which stands in for the computed one: nothing computed, nothing stored
+// (`cache` says where its source came from), its stats and cull as run_form_factor_stage's.
+FormFactorStageResult given_form_factor_stage(FormFactorMatrix matrix, CacheOutcome source, const scene::PatchMesh& mesh,
+                                              const FormFactorScene& ff_scene, const FormFactorStageOptions& options);
+
 // row_sum {min, mean, max}, max_reciprocity_error, zero_fraction: the matrix's quality as both the
 // bake's report and `radbake formfactors` state it.
 nlohmann::json matrix_stats_json(const MatrixStats& stats);

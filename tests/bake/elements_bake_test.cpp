@@ -46,11 +46,16 @@ TEST(ElementsBake, ElementsAreGatheredOnTheTargetKeptAndShown) {
 
   BakeOptions o = patches_only;
   o.out = dir / "out";
+  o.cache_dir = dir / "element-cache";  // nothing of the patch-only bake's
   o.elements = 3;
   const BakeResult r = Baker().bake(o);
-  EXPECT_EQ(r.report.stages.ran(),
-            (std::vector<std::string>{"load", "mesh", "elements", "capacity", "element_rows", "quantise", "solve", "gather",
-                                      "display"}));  // the patch-level matrix from the cache
+  EXPECT_EQ(r.report.stages.ran(), (std::vector<std::string>{"load", "mesh", "elements", "capacity", "element_rows",
+                                                             "form_factors", "quantise", "solve", "gather", "display"}));
+  // The patch matrix is the area mean of the element rows: no patch-level pair was computed.
+  EXPECT_EQ(r.report.form_factors.pairs, 0u);
+  EXPECT_EQ(r.report.form_factors.rays, 0u);
+  EXPECT_EQ(r.report.form_factors.cache, CacheOutcome::miss);
+  EXPECT_NEAR(r.report.form_factors.stats.max_row_sum, 1.0, 1e-9);  // a closed room: the mean rows sum to 1
   const ElementsReport e = r.report.sections.get<ElementsReport>("elements");
   EXPECT_EQ(e.per_side, 3);
   EXPECT_EQ(e.patches, 96u);

@@ -20,7 +20,7 @@ std::vector<std::string> names(Phase phase) {
 TEST(BakeStages, TheBuiltInStagesRunInTheirPhasesInOrder) {
   EXPECT_EQ(names(Phase::prepare), (std::vector<std::string>{"load", "mesh", "elements"}));
   EXPECT_EQ(names(Phase::solve),
-            (std::vector<std::string>{"capacity", "form_factors", "element_rows", "quantise", "solve", "gather"}));
+            (std::vector<std::string>{"capacity", "element_rows", "form_factors", "quantise", "solve", "gather"}));
   EXPECT_EQ(names(Phase::display), (std::vector<std::string>{"display"}));
   EXPECT_NO_THROW(check_stages(registered_stages()));
 }

@@ -1,8 +1,8 @@
 // The form factors of a two-level solve (bake/element_stage.h): every element's row to the patches
-// (from the cache when the geometry is the last bake's), and from them the patch matrix the solve
-// uses, F_ps = Σ_{e∈p} A_e F_es / A_p, so that the patch solve and the final gather see the same
-// transfers (a patch's elements then average to the patch). It replaces the form-factor stage's
-// patch matrix; that stage's cull (patches that see nothing) stands.
+// (from the cache when the geometry is the last bake's). It runs before the form-factor stage,
+// which then makes the patch matrix the solve uses from these rows, F_ps = Σ_{e∈p} A_e F_es / A_p
+// (so that the patch solve and the final gather see the same transfers, and a patch's elements
+// average to the patch), instead of computing a patch-level matrix it would only replace.
 #include "bake/element_stage.h"
 #include "bake/form_factor_stage.h"
 #include "bake/resolved_settings.h"
@@ -19,13 +19,13 @@ StageOutcome element_rows_stage(BakeContext& ctx) {
   const BakeOptions& o = ctx.options;
   const MeshedScene& meshed = ctx.artefacts.get<MeshedScene>();
   const ElementedScene& elements = ctx.artefacts.get<ElementedScene>();
-  FormFactorStageResult& ff = ctx.artefacts.get_mutable<FormFactorStageResult>();
-  const ElementRowsResult& rows = ctx.artefacts.put(
-      element_rows(meshed.form_factor_scene, elements, ctx.artefacts.get<ResolvedSettings>().form_factors,
-                   element_rows_key(ff.key, elements.elements.per_side), o.use_cache, o.cache_dir, ctx.progress("element rows")));
+  const FormFactorMethod& method = ctx.artefacts.get<ResolvedSettings>().form_factors;
+  // The patch matrix's key (the geometry and the method) with per_side: the rows' cache key.
+  const std::uint64_t patch_key = form_factor_stage_key(meshed.form_factor_scene, method);
+  const ElementRowsResult& rows = ctx.artefacts.put(element_rows(meshed.form_factor_scene, elements, method,
+                                                                 element_rows_key(patch_key, elements.elements.per_side),
+                                                                 o.use_cache, o.cache_dir, ctx.progress("element rows")));
   if (!rows.not_cached.empty()) ctx.warnings.push_back("element rows not cached: " + rows.not_cached);
-  ff.matrix = formfactor::patch_matrix_from_rows(rows.rows, elements.polygons.patches, elements.elements.parent,
-                                                 meshed.form_factor_scene);
   return {.ran = !rows.cache_hit, .note = rows.cache_hit ? "from the cache" : ""};
 }
 
@@ -37,7 +37,7 @@ std::optional<std::string> reuse(BakeReport&, const nlohmann::json& previous) {
 }
 
 const StageRegistration kRegistered{
-    {.name = "element_rows", .phase = Phase::solve, .order = 250, .run = element_rows_stage, .reuse = reuse}};
+    {.name = "element_rows", .phase = Phase::solve, .order = 150, .run = element_rows_stage, .reuse = reuse}};
 
 }  // namespace
 }  // namespace radbake::bake
