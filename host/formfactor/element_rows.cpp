@@ -8,15 +8,11 @@
 
 #include "formfactor/exact/gauss_legendre.h"
 #include "formfactor/exact/polygon_to_polygon.h"
-#include "formfactor/high/blocker_index.h"
-#include "formfactor/raycast/occlusion_scene.h"
-#include "formfactor/raycast/pair_estimator.h"
+#include "formfactor/high/pair_scene.h"
 #include "formfactor/row_scheduler.h"
 
 namespace radbake::formfactor {
 namespace {
-
-constexpr double kRelativeBlockerTolerance = 1e-9;  // as high.cpp's: touching is not blocking
 
 struct Worker {
   raycast::PairEstimator visibility;
@@ -57,12 +53,9 @@ ElementRows element_form_factors(const FormFactorScene& patches, const std::vect
   // One scene of both levels: patch s is id s, element e is id np + e.
   FormFactorScene both = patches;
   both.patches.insert(both.patches.end(), elements.begin(), elements.end());
-  const double scale = scene_diagonal(both);
-  const raycast::OcclusionScene occlusion(both, scale, options.threads);
-  const high::BlockerIndex blockers(both, kRelativeBlockerTolerance * scale);
-  std::vector<raycast::PreparedPatch> prepared;
-  prepared.reserve(both.patches.size());
-  for (const PatchPolygon& p : both.patches) prepared.emplace_back(p);
+  const high::PairScene pairs(both, options.threads);  // the patch matrix's set-up (high.cpp), on both levels
+  const std::vector<raycast::PreparedPatch>& prepared = pairs.prepared;
+  const high::BlockerIndex& blockers = pairs.blockers;
 
   std::mutex workers_mutex;
   std::vector<std::shared_ptr<Worker>> workers;
@@ -71,7 +64,7 @@ ElementRows element_form_factors(const FormFactorScene& patches, const std::vect
       ne, resolve_threads(options.threads), options.progress,
       [&] {
         auto worker = std::make_shared<Worker>(
-            Worker{raycast::PairEstimator(prepared, occlusion, options.samples_per_pair, options.seed, scale)});
+            Worker{raycast::PairEstimator(prepared, pairs.occlusion, options.samples_per_pair, options.seed, pairs.scale)});
         {
           const std::lock_guard lock(workers_mutex);
           workers.push_back(worker);

@@ -4,7 +4,7 @@
 find_package(glm CONFIG REQUIRED)
 find_package(embree 3 CONFIG REQUIRED)
 
-add_library(radbake_ff_high STATIC high.cpp blocker_index.cpp shadow_clip.cpp clipped_visibility.cpp)
+add_library(radbake_ff_high STATIC high.cpp pair_scene.cpp blocker_index.cpp shadow_clip.cpp clipped_visibility.cpp)
 add_library(radbake::ff_high ALIAS radbake_ff_high)
 radbake_host_include_root(radbake_ff_high formfactor)
 # The exact kernel's quadrature is in the public options; the ray caster's internals and Embree are not.

@@ -11,18 +11,12 @@
 
 #include "formfactor/exact/gauss_legendre.h"
 #include "formfactor/exact/polygon_to_polygon.h"
-#include "formfactor/high/blocker_index.h"
 #include "formfactor/high/clipped_visibility.h"
-#include "formfactor/raycast/occlusion_scene.h"
-#include "formfactor/raycast/pair_estimator.h"
+#include "formfactor/high/pair_scene.h"
 #include "formfactor/row_scheduler.h"
 
 namespace radbake::formfactor {
 namespace {
-
-// What touches a pair's region within this share of the scene's size does not enter it: far above
-// the rounding of vertices on a shared plane (~1e-16 of the scene), far below any real blocker.
-constexpr double kRelativeBlockerTolerance = 1e-9;
 
 // One thread's tools: the visibility estimator (which counts its rays) and its own pair counts.
 struct Worker {
@@ -54,12 +48,9 @@ FormFactorMatrix high_form_factors(const FormFactorScene& scene, const HighOptio
   f.patch_count = n;
   f.values.assign(static_cast<std::size_t>(n) * static_cast<std::size_t>(n), 0.0);
 
-  const double scale = scene_diagonal(scene);
-  const raycast::OcclusionScene occlusion(scene, scale, options.threads);
-  const high::BlockerIndex blockers(scene, kRelativeBlockerTolerance * scale);
-  std::vector<raycast::PreparedPatch> prepared;
-  prepared.reserve(scene.patches.size());
-  for (const PatchPolygon& p : scene.patches) prepared.emplace_back(p);
+  const high::PairScene pairs(scene, options.threads);
+  const std::vector<raycast::PreparedPatch>& prepared = pairs.prepared;
+  const high::BlockerIndex& blockers = pairs.blockers;
 
   std::mutex workers_mutex;
   std::vector<std::shared_ptr<Worker>> workers;
@@ -67,8 +58,8 @@ FormFactorMatrix high_form_factors(const FormFactorScene& scene, const HighOptio
       n, resolve_threads(options.threads), options.progress,
       [&] {
         auto worker = std::make_shared<Worker>(
-            Worker{raycast::PairEstimator(prepared, occlusion, options.samples_per_pair, options.seed, scale),
-                   high::ClippedVisibility(prepared, options.samples_per_pair, scale, kRelativeBlockerTolerance * scale),
+            Worker{raycast::PairEstimator(prepared, pairs.occlusion, options.samples_per_pair, options.seed, pairs.scale),
+                   high::ClippedVisibility(prepared, options.samples_per_pair, pairs.scale, pairs.blocker_tolerance()),
                    {}});
         {
           const std::lock_guard lock(workers_mutex);
