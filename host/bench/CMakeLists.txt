@@ -3,6 +3,7 @@
 find_package(nlohmann_json 3 REQUIRED)
 add_library(radbake_benchsweep STATIC
   sweep.cpp
+  element_sweep.cpp
   patch_field.cpp
   field_error.cpp
   pareto.cpp

@@ -1,4 +1,4 @@
-// `radbake bench SCENE [--quick] [--out DIR]`: what each knob of the bake buys. A reference solve
+// `radbake bench SCENE [--quick] [--sweep knobs|elements] [--out DIR]`: what each knob of the bake buys. A reference solve
 // (fine mesh, best form factors, double precision, converged far below any tolerance), then every
 // sweep point (bench/sweep.h) baked in a child process, compared with the reference, timed per
 // stage, its view compared with the reference's (bench/view_comparison.h); DIR gets bench.csv,
@@ -22,6 +22,7 @@
 #include "bench/bake_point.h"
 #include "bench/bench_table.h"
 #include "bench/double_solve.h"
+#include "bench/element_sweep.h"
 #include "bench/field_error.h"
 #include "bench/pareto.h"
 #include "bench/pareto_plot.h"
@@ -44,6 +45,7 @@ struct BenchCommandOptions {
   fs::path scene;
   fs::path out = "bench";
   bool quick = false;
+  std::string sweep = "knobs";  // or "elements": the two-level solve's grid (bench/element_sweep.h)
   int repeat = 1;
 };
 
@@ -197,7 +199,7 @@ std::optional<MeasuredPoint> measured_point(const bench::SweepPoint& p, const fs
 }
 
 int run_bench(const BenchCommandOptions& o) {
-  const bench::Sweep sweep = bench::make_sweep(o.quick);
+  const bench::Sweep sweep = o.sweep == "elements" ? bench::make_element_sweep() : bench::make_sweep(o.quick);
   fs::create_directories(o.out / "points");
   const double extent = bench::scene_extent(o.scene);
 
@@ -259,6 +261,7 @@ int run_bench(const BenchCommandOptions& o) {
   write_file_atomically(o.out / "bench.csv", [&](std::ostream& s) { bench::write_bench_csv(s, rows); });
   write_file_atomically(o.out / "bench.md", [&](std::ostream& s) {
     s << "Sweep of " << o.scene.filename().string() << (o.quick ? " (quick)" : "")
+      << (o.sweep == "elements" ? " (elements: shooter size x elements per side)" : "")
       << (o.repeat > 1 ? ", each point's time the fastest of " + std::to_string(o.repeat) + " bakes" : std::string())
       << "; reference: " << ref.form_factors.name << ", " << ref.form_factors.samples << " samples, " << reference.field.size()
       << " patches, Gauss–Seidel to " << ref.tolerance
@@ -289,6 +292,10 @@ void add_bench_command(CLI::App& app) {
   cmd->add_option("--out", o->out,
                   "Output folder: bench.csv, bench.md, bench.png, and each point's bake under points/ (default: bench)");
   cmd->add_flag("--quick", o->quick, "A tiny sweep on coarse patches (seconds; for CI)");
+  cmd->add_option("--sweep", o->sweep,
+                  "Which sweep: knobs (one knob at a time around the presets; default) or elements (the two-level "
+                  "solve: shooter size x elements per side, beside normal)")
+      ->check(CLI::IsMember({"knobs", "elements"}));
   cmd->add_option("--repeat", o->repeat, "Bake each point this many times and keep the fastest (default 1; on a loaded machine)")
       ->check(CLI::Range(1, 20));
   cmd->callback([o] { run_bench(*o); });

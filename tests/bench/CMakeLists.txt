@@ -1,7 +1,7 @@
 # radbake bench: its library parts on hand-made inputs (own binary), and the command end to end.
 radbake_test_binary(bench
   SOURCES pareto_test.cpp field_error_test.cpp bench_table_test.cpp patch_field_test.cpp view_difference_test.cpp
-          reference_view_test.cpp surface_means_test.cpp
+          reference_view_test.cpp surface_means_test.cpp element_sweep_test.cpp
   LINKS radbake_benchsweep radbake_render)
 
 # The quick sweep as CI runs it: the command works and writes a CSV with the header and one row per
