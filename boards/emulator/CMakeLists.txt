@@ -7,7 +7,7 @@ pkg_check_modules(usbredirparser REQUIRED IMPORTED_TARGET libusbredirparser-0.5)
 
 # bootrom_usbredir is the board's boot ROM (--bootrom model): host/flash's PICOBOOT model served
 # over usb-redir as a device of its own.
-add_library(radbake_emulator_usb STATIC usbredir_dcd.cpp usb_link.cpp bootrom_usbredir.cpp)
+add_library(radbake_emulator_usb STATIC usbredir_dcd.cpp usb_link.cpp bootrom_usbredir.cpp loopback_listener.cpp)
 target_include_directories(radbake_emulator_usb PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(radbake_emulator_usb PUBLIC radbake_usb radbake_session radbake_board_loop radbake_flash
                       PRIVATE PkgConfig::usbredirparser)

@@ -42,6 +42,7 @@
 #include "board.h"
 #include "bootrom_usbredir.h"
 #include "flash/uf2_image.h"
+#include "loopback_listener.h"
 #include "board/board_loop.h"
 #include "session/session.h"
 #include "usb/descriptors.h"
@@ -127,23 +128,13 @@ void write_all(void* context, const uint8_t* bytes, size_t length) {
 }
 
 // Listens on 127.0.0.1:port (0: any free one), says which on stderr ("label: PORT") and accepts
-// one peer.
+// one peer (loopback_listener.h).
 int accept_one(int port, const char* label) {
-  const int listener = ::socket(AF_INET, SOCK_STREAM | SOCK_CLOEXEC, 0);
-  const int yes = 1;
-  ::setsockopt(listener, SOL_SOCKET, SO_REUSEADDR, &yes, sizeof yes);
-  sockaddr_in address{};
-  address.sin_family = AF_INET;
-  address.sin_addr.s_addr = htonl(INADDR_LOOPBACK);  // loopback only, never another host
-  address.sin_port = htons(static_cast<uint16_t>(port));
-  if (::bind(listener, reinterpret_cast<sockaddr*>(&address), sizeof address) != 0 || ::listen(listener, 1) != 0)
-    usage(("cannot listen on 127.0.0.1:" + std::to_string(port)).c_str());
-  socklen_t length = sizeof address;
-  ::getsockname(listener, reinterpret_cast<sockaddr*>(&address), &length);
-  std::fprintf(stderr, "%s: %d\n", label, ntohs(address.sin_port));
+  emulator::LoopbackListener listener = emulator::listen_on_loopback(port);
+  if (listener.fd < 0) usage(("cannot listen on 127.0.0.1:" + std::to_string(port)).c_str());
+  std::fprintf(stderr, "%s: %d\n", label, listener.port);
   std::fflush(stderr);
-  const int connection = ::accept4(listener, nullptr, nullptr, SOCK_CLOEXEC);
-  ::close(listener);
+  const int connection = emulator::accept_peer(listener);
   if (connection < 0) usage("accept failed");
   return connection;
 }

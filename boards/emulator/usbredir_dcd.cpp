@@ -19,7 +19,10 @@
 #include <cerrno>
 #include <chrono>
 #include <cstdio>
+#include <cstdarg>
+#include <cstdlib>
 #include <cstring>
+#include <ctime>
 #include <deque>
 #include <vector>
 
@@ -76,6 +79,23 @@ struct Bus {
 };
 
 Bus g_bus;
+
+// RADBAKE_USBREDIR_TRACE=1: one stderr line per data request, interrupt packet and endpoint arming,
+// stamped with the wall clock (CLOCK_REALTIME, as QEMU's `-msg timestamp=on` and trace log), so a
+// request's path through QEMU and the board can be followed in one timeline.
+const bool g_trace = std::getenv("RADBAKE_USBREDIR_TRACE") != nullptr;
+
+__attribute__((format(printf, 1, 2))) void trace(const char* format, ...) {
+  if (!g_trace) return;
+  timespec now{};
+  ::clock_gettime(CLOCK_REALTIME, &now);
+  std::fprintf(stderr, "usbredir-trace %lld.%06ld ", static_cast<long long>(now.tv_sec), now.tv_nsec / 1000);
+  va_list arguments;
+  va_start(arguments, format);
+  std::vfprintf(stderr, format, arguments);
+  va_end(arguments);
+  std::fputc('\n', stderr);
+}
 
 enum class Token { ack, nak, stall, babble };
 
@@ -235,6 +255,8 @@ bool announce() {
 void answer(Request& r, uint8_t status) {
   const bool in = endpoint_is_in(r.endpoint);
   const uint32_t length = in ? static_cast<uint32_t>(r.in.size()) : r.done;
+  trace("answer id %llu ep %02x type %u status %u length %u", static_cast<unsigned long long>(r.id), r.endpoint, r.type, status,
+        length);
   uint8_t* data = in && !r.in.empty() ? r.in.data() : nullptr;
   const int data_length = in ? static_cast<int>(r.in.size()) : 0;
   if (r.type == usb_redir_type_bulk) {
@@ -301,6 +323,7 @@ bool poll_interrupts() {
     const Token t = in_token(s, packet, e.max_packet, n);
     if (t == Token::nak || (t == Token::stall && e.stall_reported)) continue;
     e.stall_reported = t == Token::stall;
+    trace("interrupt in ep %02x status %u length %zu", address_of(s), status_of(t), packet.size());
     usb_redir_interrupt_packet_header h{};
     h.endpoint = address_of(s);
     h.status = status_of(t);
@@ -395,6 +418,7 @@ void on_get_alt_setting(void*, uint64_t id, usb_redir_get_alt_setting_header* h)
 }
 
 void interrupt_receiving(uint64_t id, uint8_t endpoint, bool on) {
+  trace("%s interrupt receiving ep %02x", on ? "start" : "stop", endpoint);
   Endpoint& e = g_bus.endpoints[slot(endpoint)];
   usb_redir_interrupt_receiving_status_header s{};
   s.endpoint = endpoint;
@@ -447,6 +471,7 @@ void on_control(void*, uint64_t id, usb_redir_control_packet_header* h, uint8_t*
 
 // A data request joins its endpoint's queue; pump() serves it as the stack arms transfers.
 void queue_request(uint64_t id, uint8_t endpoint, uint8_t type, uint32_t length, uint8_t* data, int data_length) {
+  trace("request id %llu ep %02x type %u length %u", static_cast<unsigned long long>(id), endpoint, type, length);
   const Endpoint& e = g_bus.endpoints[slot(endpoint)];
   Request r{id, endpoint, type, length, data, 0, {}};
   const bool in = endpoint_is_in(endpoint);
@@ -517,6 +542,7 @@ void dcd_edpt_close_all() {
 bool dcd_edpt_xfer(uint8_t address, uint8_t* buffer, uint16_t length) {
   Endpoint& e = g_bus.endpoints[slot(address)];
   if (!e.open || e.armed || (length > 0 && buffer == nullptr)) return false;
+  if (endpoint_number(address) != 0) trace("arm ep %02x length %u", address, length);
   e.armed = true;
   e.buffer = buffer;
   e.length = length;

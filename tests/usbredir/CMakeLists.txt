@@ -1,9 +1,9 @@
-# The emulator's usb-redir controller driver, and its boot ROM device, against a usb-redir guest
+# The emulator's usb-redir controller driver, its boot ROM device and its loopback listener, against a usb-redir guest
 # parser in the same process.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(usbredirparser REQUIRED IMPORTED_TARGET libusbredirparser-0.5)
 # The test speaks the host's HID report framing (radbake_transport).
-radbake_test_binary(usbredir SOURCES guest.cpp usbredir_dcd_test.cpp bootrom_usbredir_test.cpp
+radbake_test_binary(usbredir SOURCES guest.cpp usbredir_dcd_test.cpp bootrom_usbredir_test.cpp loopback_listener_test.cpp
                     LINKS radbake_emulator_usb radbake_transport PkgConfig::usbredirparser)
 
 # The guest harness's tool that halts endpoints the way any host may, so the bake after it must
