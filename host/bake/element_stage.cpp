@@ -115,8 +115,9 @@ void add_link(LinkReport& total, const LinkReport& more) {
   total.retransmits += more.retransmits;
   total.timeouts += more.timeouts;
   total.requests += more.requests;
+  total.round_trips += more.round_trips;
   total.seconds += more.seconds;
-  total.projected = project_link(total.bytes_sent + total.bytes_received, total.requests);
+  total.projected = project_link(total.bytes_sent + total.bytes_received, total.round_trips);
 }
 
 void to_json(nlohmann::json& j, const ElementsReport& r) {

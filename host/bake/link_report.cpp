@@ -18,8 +18,8 @@ std::string request_key(protocol::MessageType t) {
 
 }  // namespace
 
-LinkProjection project_link(std::uint64_t bytes, std::uint64_t round_trips) {
-  const double b = static_cast<double>(bytes), r = static_cast<double>(round_trips);
+LinkProjection project_link(std::uint64_t bytes, double round_trips) {
+  const double b = static_cast<double>(bytes), r = round_trips;
   return {b / kUsbBulkBytesPerSecond + r * kUsbFrameSeconds, b / kHidBytesPerSecond + r * 2 * kUsbFrameSeconds};
 }
 
@@ -39,8 +39,9 @@ LinkReport link_report(const LinkStats& before, const LinkStats& after) {
   r.window = after.window;
   r.most_in_flight = after.most_in_flight;
   r.requests = after.requests - before.requests;
+  r.round_trips = after.round_trips - before.round_trips;
   r.seconds = after.seconds - before.seconds;
-  r.projected = project_link(r.bytes_sent + r.bytes_received, r.requests);
+  r.projected = project_link(r.bytes_sent + r.bytes_received, r.round_trips);
   return r;
 }
 

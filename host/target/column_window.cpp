@@ -52,6 +52,7 @@ void ColumnWindow::send_run(const Run& run) {
   const TargetLink::Posted posted = link_.post(MessageType::column, payload);
   flight_.push_back(
       {posted.sequence, run.column, run.offset, count, payload.size(), posted.wire_bytes, std::chrono::steady_clock::now()});
+  link_.counters().round_trips += 1.0 / static_cast<double>(flight_.size());
   if (run.ahead) ++runs_sent_ahead_;
   Sent* sent = std::find_if(std::begin(sent_), std::end(sent_), [&](const Sent& s) { return s.column == run.column; });
   if (sent == std::end(sent_)) {  // a column newly asked for: it replaces the one longest unused
@@ -66,6 +67,7 @@ void ColumnWindow::send_run(const Run& run) {
 void ColumnWindow::poll() {
   const TargetLink::Posted posted = link_.post(MessageType::status, {});
   flight_.push_back({posted.sequence, protocol::kNoPatch, 0, 0, 0, posted.wire_bytes, std::chrono::steady_clock::now()});
+  link_.counters().round_trips += 1.0 / static_cast<double>(flight_.size());
 }
 
 protocol::StatusReply ColumnWindow::drive(protocol::StatusReply status,

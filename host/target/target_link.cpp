@@ -75,6 +75,7 @@ Answer TargetLink::request(MessageType type, const std::vector<std::uint8_t>& pa
     std::chrono::steady_clock::time_point start = std::chrono::steady_clock::now();
     ~Timed() {
       ++stats.requests;
+      stats.round_trips += 1;
       stats.seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     }
   } timed{stats_};

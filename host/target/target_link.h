@@ -82,6 +82,10 @@ struct LinkStats {
   // The window: as negotiated at the last handshake, and the most requests that were in flight at once.
   std::uint8_t window = 1;
   std::uint64_t most_in_flight = 0;
+  // The round trips the requests paid: one each for request(); a windowed send that leaves k
+  // requests in flight (itself included) shares one round trip with them, so counts 1/k. A full
+  // window of W pays one round trip for W requests; stop-and-wait pays one per request.
+  double round_trips = 0;
 };
 
 struct Answer {

@@ -44,7 +44,7 @@ const char* const kFullReport = R"({
                              "method": "QEMU -icount shift=8, SysTick"}},
   "link": {"bytes_sent": 5000, "bytes_sent_by_request": {"column": 4000, "hello": 16}, "bytes_received": 900,
            "frames_sent": 40, "frames_received": 41, "retransmits": 1, "timeouts": 1, "window": 8, "most_in_flight": 2,
-           "requests": 39,
+           "requests": 39, "round_trips": 21.5,
            "seconds": 0.25, "projected": {"usb_bulk_seconds": 0.043, "hid_seconds": 0.17}},
   "display": {
     "files": ["lightmap.png", "view.png"],

@@ -65,12 +65,14 @@ TEST(Bake, WritesTheTablesAndMatchesTheInProcessFirmwareBitForBit) {
   const BakeResult r = Baker().bake(o);
   EXPECT_EQ(r.report.stages.ran(),
             (std::vector<std::string>{"load", "mesh", "capacity", "form_factors", "quantise", "solve", "display"}));
-  // The solve's link, measured and projected over a board's USB from its own bytes and requests.
+  // The solve's link, measured and projected over a board's USB from its own bytes and round trips.
   const LinkReport& link = r.report.link;
   EXPECT_GT(link.requests, 2u);  // at least the scene, a solve and the result
   EXPECT_LE(link.requests, link.frames_sent);
+  EXPECT_GT(link.round_trips, 0.0);
+  EXPECT_LE(link.round_trips, static_cast<double>(link.requests));
   EXPECT_GT(link.seconds, 0.0);
-  EXPECT_DOUBLE_EQ(link.projected.hid_seconds, project_link(link.bytes_sent + link.bytes_received, link.requests).hid_seconds);
+  EXPECT_DOUBLE_EQ(link.projected.hid_seconds, project_link(link.bytes_sent + link.bytes_received, link.round_trips).hid_seconds);
 
   // The same inputs solved by the firmware core in this process: the emulator runs the same code.
   const scene::LoadResult loaded = scene::load_scene(o.scene);

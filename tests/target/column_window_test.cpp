@@ -71,6 +71,30 @@ TEST(ColumnWindow, RunsSmallerThanAColumnFillAWideWindow) {
   EXPECT_GE(link.stats().most_in_flight, 3u);
 }
 
+TEST(ColumnWindow, AWindowPaysFewerRoundTripsThanRequestsAndStopAndWaitOneEach) {
+  // The round trips report.json's USB projection charges (bake/link_report.h): a run sent with k
+  // in flight shares one with them. The 400-patch dense scene has two runs a column.
+  const QuantisedScene q = quantise(asymmetric_scene(400, 1, 7));
+  double paid[2] = {};
+  std::uint64_t requests[2] = {};
+  for (const std::uint8_t window : {1, 8}) {
+    EmulatorTransport emulator({"--profile", "16k"});
+    TargetLink link(emulator, with_window(window));
+    link.handshake();
+    RemoteScene remote(link, q, TargetMode::streaming, ColumnEncoding::dense);
+    remote.solve(limits());
+    const int k = window == 1 ? 0 : 1;
+    paid[k] = link.stats().round_trips;
+    requests[k] = link.stats().requests;
+  }
+  EXPECT_DOUBLE_EQ(paid[0], static_cast<double>(requests[0]));  // stop-and-wait: one each
+  // Windowed: runs sent while others are in flight share round trips. How many are in flight at
+  // each send depends on when the answers come back (about 0.65 of the requests here, more when
+  // the target lags and is polled), but the first fill alone sends the first column's two runs
+  // together, so the window always pays fewer round trips than it makes requests.
+  EXPECT_LT(paid[1], static_cast<double>(requests[1]));
+}
+
 TEST(ColumnWindow, WholeFrameFaultsAtOnePercentGiveTheBitIdenticalSolveAtEveryWindow) {
   const QuantisedScene q = quantise(asymmetric_scene(100, 3, 9));
   const FixedSolveResult local = in_process(q);
