@@ -96,9 +96,7 @@ std::vector<std::uint8_t> TargetLink::framed(MessageType type, const std::vector
   return wire;
 }
 
-TargetLink::Posted TargetLink::post(MessageType type, const std::vector<std::uint8_t>& payload) {
-  const std::uint16_t sequence = ++sequence_;
-  const std::vector<std::uint8_t> wire = framed(type, payload, sequence);
+void TargetLink::send(MessageType type, const std::vector<std::uint8_t>& wire) {
   try {
     transport_.write(wire);
   } catch (const TransportError& e) {
@@ -107,6 +105,12 @@ TargetLink::Posted TargetLink::post(MessageType type, const std::vector<std::uin
   stats_.bytes_sent += wire.size();
   stats_.bytes_by_request[type] += wire.size();
   ++stats_.frames_sent;
+}
+
+TargetLink::Posted TargetLink::post(MessageType type, const std::vector<std::uint8_t>& payload) {
+  const std::uint16_t sequence = ++sequence_;
+  const std::vector<std::uint8_t> wire = framed(type, payload, sequence);
+  send(type, wire);
   return {sequence, wire.size()};
 }
 
@@ -132,14 +136,7 @@ Answer TargetLink::exchange(MessageType type, const std::vector<std::uint8_t>& p
     if (tally.sends >= std::max(options_.attempts, options_.damaged_sends))
       throw LinkError(tally.met_damage() ? damage(type, tally, wire.size()) : silence(type, tally));
     if (tally.sends > 0) ++stats_.retransmits;
-    try {
-      transport_.write(wire);
-    } catch (const TransportError& e) {
-      throw LinkError(failure(e) + " (sending " + message_type_name(type) + ")");
-    }
-    stats_.bytes_sent += wire.size();
-    stats_.bytes_by_request[type] += wire.size();
-    ++stats_.frames_sent;
+    send(type, wire);
     ++tally.sends;
     const auto sent_at = std::chrono::steady_clock::now();
     const RetransmitTimer::Duration wait = timer_.wait(tally.timeouts);

@@ -158,6 +158,9 @@ class TargetLink {
   // Throws TransportError from the transport, unwrapped: request() says which request it was.
   Outcome await(std::uint16_t sequence, Answer& answer, std::chrono::steady_clock::time_point deadline);
   Answer exchange(protocol::MessageType type, const std::vector<std::uint8_t>& payload, std::size_t built_for);
+  // Writes one framed request and counts it (bytes, per request type, frames): post()'s and
+  // exchange()'s every send. A transport failure is thrown as LinkError naming the request.
+  void send(protocol::MessageType type, const std::vector<std::uint8_t>& wire);
   std::string failure(const TransportError& e) const;
   std::string silence(protocol::MessageType type, const Tally& tally) const;
   std::string damage(protocol::MessageType type, const Tally& tally, std::size_t wire_bytes) const;

@@ -9,28 +9,15 @@
 #include "fixed/fixed_solve.h"
 #include "support/faulty_transport.h"
 #include "support/identical_solves.h"
+#include "support/remote_solve_fixture.h"
 #include "target/emulator_transport.h"
 #include "target/remote_solve.h"
 
 namespace radbake {
 namespace {
 
-constexpr double kTolerance = 1e-6;
-
-RemoteSolveOptions limits() {
-  RemoteSolveOptions o;
-  o.tolerance = kTolerance;
-  o.max_shots = 100000;
-  return o;
-}
-
-FixedSolveResult in_process(const QuantisedScene& q) {
-  FixedSolveOptions o;
-  o.tolerance = kTolerance;
-  o.max_shots = 100000;
-  o.lookahead = true;
-  return solve_fixed(q, o);
-}
+RemoteSolveOptions limits() { return test_support::link_test_limits(); }
+FixedSolveResult in_process(const QuantisedScene& q) { return test_support::solve_in_process(q); }
 
 LinkOptions with_window(std::uint8_t window, LinkOptions o = {}) {
   o.window = window;

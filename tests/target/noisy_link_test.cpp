@@ -13,6 +13,7 @@
 #include "analytic/analytic_scenes.h"
 #include "support/identical_solves.h"
 #include "support/byte_fault_transport.h"
+#include "support/remote_solve_fixture.h"
 #include "target/emulator_transport.h"
 #include "target/remote_solve.h"
 
@@ -22,24 +23,9 @@ namespace {
 using testing::ByteFaultTransport;
 using testing::each_fault;
 
-constexpr double kTolerance = 1e-6;
-
 QuantisedScene scene(int n, int channels = 3) { return quantise(asymmetric_scene(n, channels, 11)); }
-
-RemoteSolveOptions options() {
-  RemoteSolveOptions o;
-  o.tolerance = kTolerance;
-  o.max_shots = 100000;
-  return o;
-}
-
-FixedSolveResult in_process(const QuantisedScene& q) {
-  FixedSolveOptions o;
-  o.tolerance = kTolerance;
-  o.max_shots = 100000;
-  o.lookahead = true;
-  return solve_fixed(q, o);
-}
+RemoteSolveOptions options() { return test_support::link_test_limits(); }
+FixedSolveResult in_process(const QuantisedScene& q) { return test_support::solve_in_process(q); }
 
 struct Case {
   const char* profile;  // 264k: 4096-byte payloads, resident; 16k: 512-byte payloads
