@@ -82,6 +82,10 @@ struct LinkStats {
   // The window: as negotiated at the last handshake, and the most requests that were in flight at once.
   std::uint8_t window = 1;
   std::uint64_t most_in_flight = 0;
+  // The round trips the requests paid: one each for request(); a windowed send that leaves k
+  // requests in flight (itself included) shares one round trip with them, so counts 1/k. A full
+  // window of W pays one round trip for W requests; stop-and-wait pays one per request.
+  double round_trips = 0;
 };
 
 struct Answer {
@@ -154,6 +158,9 @@ class TargetLink {
   // Throws TransportError from the transport, unwrapped: request() says which request it was.
   Outcome await(std::uint16_t sequence, Answer& answer, std::chrono::steady_clock::time_point deadline);
   Answer exchange(protocol::MessageType type, const std::vector<std::uint8_t>& payload, std::size_t built_for);
+  // Writes one framed request and counts it (bytes, per request type, frames): post()'s and
+  // exchange()'s every send. A transport failure is thrown as LinkError naming the request.
+  void send(protocol::MessageType type, const std::vector<std::uint8_t>& wire);
   std::string failure(const TransportError& e) const;
   std::string silence(protocol::MessageType type, const Tally& tally) const;
   std::string damage(protocol::MessageType type, const Tally& tally, std::size_t wire_bytes) const;
