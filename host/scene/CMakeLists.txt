@@ -31,6 +31,8 @@ add_library(radbake_scene STATIC
   quad_grid.cpp
   triangle_refine.cpp
   surface_quads.cpp
+  contact_lines.cpp
+  surface_size.cpp
   mesher.cpp
 )
 add_library(radbake::scene ALIAS radbake_scene)

@@ -7,10 +7,12 @@
 
 #include <glm/glm.hpp>
 
+#include "scene/contact_lines.h"
 #include "scene/patch_albedo.h"
 #include "scene/polygon.h"
 #include "scene/quad_grid.h"
 #include "scene/surface_quads.h"
+#include "scene/surface_size.h"
 #include "scene/triangle_refine.h"
 
 namespace radbake::scene {
@@ -64,6 +66,22 @@ TriangleMesh triangulate_surface(const Surface& surface, const std::vector<glm::
   return mesh;
 }
 
+// The surface as convex pieces: its quads if it grids as quads, else its faces' triangles.
+SurfacePolygons surface_pieces(const Surface& surface, const std::vector<glm::dvec3>& positions) {
+  SurfacePolygons pieces;
+  if (const auto quads = surface_as_quads(surface, positions)) {
+    LocalVertices local;
+    for (const auto& q : *quads)
+      pieces.polygons.push_back({local(q[0], positions), local(q[1], positions), local(q[2], positions), local(q[3], positions)});
+    pieces.positions = std::move(local.positions);
+    return pieces;
+  }
+  TriangleMesh triangles = triangulate_surface(surface, positions);
+  for (const auto& t : triangles.triangles) pieces.polygons.push_back({t[0], t[1], t[2]});
+  pieces.positions = std::move(triangles.positions);
+  return pieces;
+}
+
 void add_patch(PatchMesh& mesh, const std::vector<int>& vertices, int surface, int material) {
   Patch patch;
   std::vector<glm::dvec3> points;
@@ -111,6 +129,7 @@ PatchMesh mesh_scene(const Scene& scene, const MeshOptions& options) {
   PatchMesh mesh;
   mesh.patch_size = options.patch_size > 0.0 && std::isfinite(options.patch_size) ? options.patch_size
                                                                                   : default_patch_size(scene);
+  const double contact_tolerance = options.contact_tolerance * scene.extent();
   double solved_area = 0.0;
   for (const Surface& s : scene.surfaces) {
     if (!scene.materials[static_cast<std::size_t>(s.material)].occluder_only()) solved_area += s.area;
@@ -144,20 +163,19 @@ PatchMesh mesh_scene(const Scene& scene, const MeshOptions& options) {
     mesh.grey = mesh.grey && material.grey();
     const std::size_t first_patch = mesh.patches.size();
 
-    if (const auto quads = surface_as_quads(surface, scene.positions)) {
-      LocalVertices local;
-      std::vector<std::array<int, 4>> local_quads;
-      for (const auto& q : *quads) {
-        local_quads.push_back({local(q[0], scene.positions), local(q[1], scene.positions), local(q[2], scene.positions),
-                               local(q[3], scene.positions)});
-      }
-      const QuadGrid grid = grid_quads(local.positions, local_quads, mesh.patch_size);
+    // Its convex pieces (quads where it pairs into them, else triangles), split along the contacts
+    // of the geometry touching it (scene/contact_lines.h), then gridded or refined.
+    SurfacePolygons pieces = surface_pieces(surface, scene.positions);
+    if (contact_tolerance >= 0.0) pieces = split_at_contacts(scene, id, std::move(pieces), contact_tolerance);
+    const double size = surface_patch_size(pieces.positions, mesh.patch_size, options.min_pieces_across);
+    if (const auto quads = pieces_as_quads(pieces, surface.normal)) {
+      const QuadGrid grid = grid_quads(pieces.positions, *quads, size);
       const int base = append_positions(mesh, grid.positions, id);
       for (const auto& q : grid.quads)
         add_patch(mesh, {q[0] + base, q[1] + base, q[2] + base, q[3] + base}, id, surface.material);
     } else {
-      const TriangleMesh refined = refine_triangles(triangulate_surface(surface, scene.positions),
-                                                    kTriangleEdgeFactor * mesh.patch_size * kPatchSizeSlack);
+      const TriangleMesh refined = refine_triangles(pieces_as_triangles(pieces, surface.normal),
+                                                    kTriangleEdgeFactor * size * kPatchSizeSlack);
       const int base = append_positions(mesh, refined.positions, id);
       for (const auto& t : refined.triangles) add_patch(mesh, {t[0] + base, t[1] + base, t[2] + base}, id, surface.material);
     }

@@ -11,6 +11,9 @@
 //   edge is longer than √2 × patch_size (with the same 1% slack): a triangle patch is at most half
 //   a patch-sized square, so a split wall gets twice as many patches as a gridded one, not four
 //   times (bisection halves areas: a ≤ patch_size bound lands on quarter squares).
+// - Before either, a surface is split along the lines where other geometry touches it (a box on
+//   the floor, a cabinet against the wall: scene/contact_lines.h), so no patch straddles a contact,
+//   and its patch size is no larger than its own longest side / 4 (scene/surface_size.h).
 // - Either way vertices are shared across each surface (vertex interpolation works) and no vertex
 //   lies inside another patch's edge (no T-junction inside a surface). Vertices are never shared
 //   between surfaces: radiosity is discontinuous at a crease or a change of material.
@@ -27,6 +30,7 @@
 #include <glm/vec3.hpp>
 
 #include "scene/scene.h"
+#include "scene/surface_size.h"
 
 namespace radbake::scene {
 
@@ -35,6 +39,13 @@ inline constexpr double kTriangleEdgeFactor = 1.4142135623730951;
 
 struct MeshOptions {
   double patch_size = 0.0;  // scene units; 0: default_patch_size(scene)
+  // Relative to the scene's extent: geometry this close to a surface's plane touches it, and the
+  // surface is split along it (scene/contact_lines.h). 0 splits along exact contacts only;
+  // negative: no splitting (the grid rule alone).
+  double contact_tolerance = 1e-3;
+  // Each surface's patches are at most its longest side / this (scene/surface_size.h), so a small
+  // object gets patches of its own scale; 0: patch_size alone.
+  int min_pieces_across = kMinPiecesAcross;
 };
 
 // The scene's extent / 16.

@@ -17,5 +17,6 @@ radbake_warnings(radbake_scene_test_support)
 radbake_test_binary(scene
   SOURCES polygon_test.cpp units_test.cpp cornell_original_test.cpp cornell_box_test.cpp project_cornell_test.cpp
           bad_files_test.cpp obj_policies_test.cpp gltf_test.cpp quad_grid_test.cpp triangle_refine_test.cpp mesher_test.cpp
+          contact_lines_test.cpp
           fuzzed_files_test.cpp lightmap_uvs_test.cpp texture_test.cpp in_memory_test.cpp
   LINKS radbake_scene radbake_scene_test_support TinyGLTF::TinyGLTF)

@@ -129,10 +129,11 @@ TEST(CornellBoxObj, MeshesAtSixteenPatchesPerWallSideByDefault) {
   for (const Patch& p : mesh.patches) {
     if (p.surface == 0) {
       ++floor_patches;
-      EXPECT_EQ(p.vertex_count, 4);
+      // Split along the two turned blocks' footprints (scene/contact_lines.h): triangles.
+      EXPECT_EQ(p.vertex_count, 3);
     }
   }
-  EXPECT_EQ(floor_patches, 256);
+  EXPECT_GT(floor_patches, 256);
   testing::expect_well_formed(box().scene, mesh);
   EXPECT_LE(testing::longest_edge(mesh, surface_named(box().scene, "red_wall")), kTriangleEdgeFactor * 1.01 * mesh.patch_size);
 }

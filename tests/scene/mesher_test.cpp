@@ -58,7 +58,7 @@ TEST(Mesher, RectangleCountFollowsPatchSize) {
   const Scene scene = polygons_scene({{{0, 0, 0}, {3, 0, 0}, {3, 2, 0}, {0, 2, 0}}});
   for (const auto& [size, count] :
        std::vector<std::pair<double, std::size_t>>{{1.0, 6}, {0.5, 24}, {0.25, 96}, {0.7, 15}, {5.0, 1}}) {
-    const PatchMesh mesh = mesh_scene(scene, {size});
+    const PatchMesh mesh = mesh_scene(scene, {.patch_size = size, .min_pieces_across = 0});
     EXPECT_EQ(mesh.patches.size(), count) << size;
     for (const Patch& p : mesh.patches) {
       EXPECT_EQ(p.vertex_count, 4);
@@ -71,7 +71,7 @@ TEST(Mesher, RectangleCountFollowsPatchSize) {
 
 TEST(Mesher, PatchCentroidsAndAreasOfAGrid) {
   const Scene scene = polygons_scene({{{0, 0, 0}, {2, 0, 0}, {2, 2, 0}, {0, 2, 0}}});
-  const PatchMesh mesh = mesh_scene(scene, {1.0});
+  const PatchMesh mesh = mesh_scene(scene, {.patch_size = 1.0, .min_pieces_across = 0});
   ASSERT_EQ(mesh.patches.size(), 4u);
   for (const Patch& p : mesh.patches) {
     EXPECT_DOUBLE_EQ(p.area, 1.0);
@@ -86,7 +86,7 @@ TEST(Mesher, NonConvexSurfaceIsRefinedTriangles) {
   const Scene scene = polygons_scene({{{0, 0, 0}, {2, 0, 0}, {2, 1, 0}, {1, 1, 0}, {1, 2, 0}, {0, 2, 0}}});
   std::size_t previous = 0;
   for (double size : {1.0, 0.5, 0.25, 0.125}) {
-    const PatchMesh mesh = mesh_scene(scene, {size});
+    const PatchMesh mesh = mesh_scene(scene, {.patch_size = size, .min_pieces_across = 0});
     for (const Patch& p : mesh.patches) EXPECT_EQ(p.vertex_count, 3);
     EXPECT_LE(testing::longest_edge(mesh, 0), kTriangleEdgeFactor * 1.01 * size);
     if (previous > 0) {
@@ -108,7 +108,7 @@ TEST(Mesher, TwoTrianglesOfAQuadPairIntoAGrid) {
   s.area = 8.0;
   s.normal = {0, 0, 1};
   scene.surfaces.push_back(s);
-  const PatchMesh mesh = mesh_scene(scene, {1.0});
+  const PatchMesh mesh = mesh_scene(scene, {.patch_size = 1.0, .min_pieces_across = 0});
   EXPECT_EQ(mesh.patches.size(), 8u);
   for (const Patch& p : mesh.patches) EXPECT_EQ(p.vertex_count, 4);
   testing::expect_well_formed(scene, mesh);
@@ -118,7 +118,7 @@ TEST(Mesher, VerticesAreNotSharedBetweenSurfaces) {
   // Two squares meeting at a right angle along x: one edge in space, two sets of vertices.
   const Scene scene = polygons_scene(
       {{{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}}, {{0, 0, 0}, {0, 0, 1}, {1, 0, 1}, {1, 0, 0}}});
-  const PatchMesh mesh = mesh_scene(scene, {0.5});
+  const PatchMesh mesh = mesh_scene(scene, {.patch_size = 0.5, .min_pieces_across = 0});
   EXPECT_EQ(mesh.positions.size(), 18u);
   for (const Patch& p : mesh.patches) {
     for (int k = 0; k < p.vertex_count; ++k)
@@ -146,7 +146,7 @@ TEST(Mesher, OccluderColoursDoNotMakeASceneColoured) {
   occluder.reflectance = glm::dvec3(0.0);
   scene.materials.push_back(occluder);
   scene.surfaces[1].material = 1;
-  const PatchMesh mesh = mesh_scene(scene, {0.5});
+  const PatchMesh mesh = mesh_scene(scene, {.patch_size = 0.5, .min_pieces_across = 0});
   EXPECT_TRUE(mesh.grey);
   EXPECT_EQ(mesh.occluder_surfaces, std::vector<int>{1});
   ASSERT_EQ(mesh.occluder_faces.size(), 1u);
@@ -164,8 +164,9 @@ TEST(Mesher, SharedScenesAtSeveralSizes) {
   for (const char* name : {"cornell_box.obj", "CornellBox-Original.obj"}) {
     const LoadResult r = load_scene(testing::shared_scene(name));
     const double d = default_patch_size(r.scene);
-    const PatchMesh coarse = mesh_scene(r.scene, {2 * d});
-    const PatchMesh fine = mesh_scene(r.scene, {d});
+    // The grid rule alone: no contact splits (the blocks' footprints would cut the floor).
+    const PatchMesh coarse = mesh_scene(r.scene, {.patch_size = 2 * d, .contact_tolerance = -1, .min_pieces_across = 0});
+    const PatchMesh fine = mesh_scene(r.scene, {.patch_size = d, .contact_tolerance = -1, .min_pieces_across = 0});
     testing::expect_well_formed(r.scene, coarse);
     testing::expect_well_formed(r.scene, fine);
     EXPECT_GT(fine.patches.size(), 3 * coarse.patches.size()) << name;
