@@ -12,8 +12,8 @@
 //   a patch-sized square, so a split wall gets twice as many patches as a gridded one, not four
 //   times (bisection halves areas: a ≤ patch_size bound lands on quarter squares).
 // - Before either, a surface is split along the lines where other geometry touches it (a box on
-//   the floor, a cabinet against the wall: scene/contact_lines.h), so no patch straddles a contact,
-//   and its patch size is no larger than its own longest side / 4 (scene/surface_size.h).
+//   the floor, a cabinet against the wall: scene/contact_lines.h), so no patch straddles a contact;
+//   optionally its patch size is no larger than its own longest side / N (scene/surface_size.h).
 // - Either way vertices are shared across each surface (vertex interpolation works) and no vertex
 //   lies inside another patch's edge (no T-junction inside a surface). Vertices are never shared
 //   between surfaces: radiosity is discontinuous at a crease or a change of material.
@@ -44,8 +44,10 @@ struct MeshOptions {
   // negative: no splitting (the grid rule alone).
   double contact_tolerance = 1e-3;
   // Each surface's patches are at most its longest side / this (scene/surface_size.h), so a small
-  // object gets patches of its own scale; 0: patch_size alone.
-  int min_pieces_across = kMinPiecesAcross;
+  // object gets patches of its own scale; 0: patch_size alone. Off by default: it cuts a small
+  // surface finer than its neighbour (the Cornell light and its ceiling), and they then no longer
+  // meet vertex to vertex; kMinPiecesAcross is the measured value to ask for.
+  int min_pieces_across = 0;
 };
 
 // The scene's extent / 16.

@@ -163,8 +163,7 @@ TEST(Bake, AGeometryChangeRunsEverything) {
   const auto dir = fresh_temp_dir();
   BakeOptions o = small_bake(dir / "out", dir / "cache");
   Baker().bake(o);
-  // Below the walls' own cap (559 mm / 4, scene/surface_size.h), so the mesh changes.
-  o.patch_size = 100;
+  o.patch_size = 180;
   const BakeResult r = Baker().bake(o);
   EXPECT_EQ(r.report.stages.ran(),
             (std::vector<std::string>{"load", "mesh", "capacity", "form_factors", "quantise", "solve", "display"}));
