@@ -1,11 +1,12 @@
 // The furnished rooms (scenes/make_rooms.py) against their references (scenes/*.reference.json,
 // scripts/room-reference: the same geometry cut along every contact into graded cells, solved in
 // double precision). What holds, measured (README, "Accuracy on furnished rooms";
-// docs/bench/furnished-rooms.md): since the mesher splits surfaces along contacts and sizes
-// patches by each surface (scene/contact_lines.h, scene/surface_size.h), every surface of both
-// rooms at high is within 0.3 % but for the shelf (its underside 6.4 %, its right end 2.7 %, where
-// the reference itself moved 2.5 % and 1.2 % from K to 2K) and the table legs and the cabinet's
-// dark end (up to 2.2 %). Every surface is bounded here by its measured error rounded up to the
+// docs/bench/furnished-rooms.md, whose figures are with per-surface sizing asked for): since the
+// mesher splits surfaces along contacts (scene/contact_lines.h; per-surface sizing is off by
+// default), every surface of both rooms at high (scripts/room-accuracy) is within 0.5 % but for the
+// shelf (its underside 3.2 %, its ends 1.4 % and 2.4 %, its top 1.0 %, where the reference itself
+// moved up to 2.5 % from K to 2K), the cabinet's dark end (1.5 %) and four table-leg sides (up to
+// 2.0 %). Every surface is bounded here by its measured error rounded up to the
 // next tenth of a percent. The bake is deterministic (integer solver; visibility samples seeded by
 // the pair; threads never change the numbers), so the rounding is the only margin, kept for the
 // one thing that may differ on another machine: Embree's ray tests on another instruction set
@@ -92,22 +93,22 @@ INSTANTIATE_TEST_SUITE_P(
               {"floor", 0.001},
               {"light_strong", 0.001},
               {"light_weak", 0.001},
-              {"shelf_bottom", 0.064},
+              {"shelf_bottom", 0.033},
               {"shelf_front", 0.002},
-              {"shelf_left", 0.011},
-              {"shelf_right", 0.027},
-              {"shelf_top", 0.010},
-              {"wall_back", 0.002},
+              {"shelf_left", 0.014},
+              {"shelf_right", 0.025},
+              {"shelf_top", 0.011},
+              {"wall_back", 0.003},
               {"wall_left", 0.001},
               {"wall_right", 0.001}}},
         Room{"dining-room",
-             {{"box_back", 0.001},        {"box_left", 0.001},       {"box_top", 0.001},       {"ceiling", 0.002},
-              {"floor", 0.001},           {"leg1_back", 0.005},      {"leg1_front", 0.007},    {"leg1_left", 0.006},
-              {"leg1_right", 0.003},      {"leg2_back", 0.011},      {"leg2_front", 0.013},    {"leg2_left", 0.005},
-              {"leg2_right", 0.003},      {"leg3_back", 0.004},      {"leg3_front", 0.003},    {"leg3_left", 0.022},
-              {"leg3_right", 0.005},      {"leg4_back", 0.017},      {"leg4_front", 0.002},    {"leg4_left", 0.014},
-              {"leg4_right", 0.010},      {"light", 0.001},          {"rug", 0.003},           {"tabletop_back", 0.003},
-              {"tabletop_bottom", 0.003}, {"tabletop_front", 0.004}, {"tabletop_left", 0.002}, {"tabletop_right", 0.003},
+             {{"box_back", 0.001},        {"box_left", 0.001},       {"box_top", 0.001},       {"ceiling", 0.001},
+              {"floor", 0.001},           {"leg1_back", 0.003},      {"leg1_front", 0.004},    {"leg1_left", 0.004},
+              {"leg1_right", 0.005},      {"leg2_back", 0.008},      {"leg2_front", 0.008},    {"leg2_left", 0.005},
+              {"leg2_right", 0.003},      {"leg3_back", 0.003},      {"leg3_front", 0.002},    {"leg3_left", 0.021},
+              {"leg3_right", 0.019},      {"leg4_back", 0.009},      {"leg4_front", 0.004},    {"leg4_left", 0.013},
+              {"leg4_right", 0.004},      {"light", 0.001},          {"rug", 0.002},           {"tabletop_back", 0.002},
+              {"tabletop_bottom", 0.003}, {"tabletop_front", 0.004}, {"tabletop_left", 0.003}, {"tabletop_right", 0.004},
               {"tabletop_top", 0.001},    {"wall_east", 0.001},      {"wall_north", 0.001},    {"wall_south", 0.001},
               {"wall_west", 0.001}}}),
     [](const ::testing::TestParamInfo<Room>& p) {

@@ -188,7 +188,8 @@ TEST(SurfaceSize, SmallObjectGetsPatchesOfItsOwnScale) {
   Builder b;
   const int floor = floor_of(b);
   b.box("box", {1.0, 0.0, 1.0}, {1.4, 0.4, 1.4}, false, false);
-  const PatchMesh mesh = mesh_scene(b.scene, {.patch_size = 1.5});
+  // Asked for: per-surface sizing is off by default (MeshOptions::min_pieces_across).
+  const PatchMesh mesh = mesh_scene(b.scene, {.patch_size = 1.5, .min_pieces_across = kMinPiecesAcross});
   EXPECT_EQ(patches_of(mesh, floor + 1), 16);  // box_top
   // x and z: 0–1 | 1–1.4 | 1.4–4 at 1 m → 1 + 1 + 3.
   EXPECT_EQ(patches_of(mesh, floor), 25);
