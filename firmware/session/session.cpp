@@ -74,6 +74,7 @@ void send_hello(Session& s, uint16_t sequence) {
   m.max_payload = s.memory.max_payload;
   m.link = s.identity.link;
   m.session = s.identity.session;
+  m.window = s.memory.window < 1 ? 1 : (s.memory.window > protocol::kMaxWindow ? protocol::kMaxWindow : s.memory.window);
   const size_t n = protocol::encode(m, s.payload, sizeof s.payload);
   send(s, MessageType::hello_reply, sequence, 0, s.payload, n);
 }
@@ -138,16 +139,18 @@ void on_patches(Session& s, const protocol::Frame& f) {
 }
 
 // Expands a run into `column` at the run's offset, dense or zero runs (decode has checked that
-// its records cover exactly count entries), checking every factor ≤ 1. A refused run may leave
-// entries past the column's received ones written, which nothing reads before they are sent again.
-bool store_run(const protocol::ColumnRun& run, const uint8_t* body, size_t body_bytes, uint16_t* column) {
+// its records cover exactly count entries), checking every factor ≤ 1. Its first `skip` entries
+// (those the column already holds: a run overlapping them, in the window) are checked, not
+// written, so held entries never change. A refused run may leave entries past the column's
+// received ones written, which nothing reads before they are sent again.
+bool store_run(const protocol::ColumnRun& run, const uint8_t* body, size_t body_bytes, uint16_t* column, uint32_t skip = 0) {
   const uint32_t one = run.shift >= 16 ? 0xFFFFu : 1u << run.shift;
   uint16_t* out = column + run.offset;
   if (!run.zero_runs) {
     for (uint16_t k = 0; k < run.count; ++k) {
       const uint16_t m = protocol::load_u16(body + 2u * k);
       if (m > one) return false;
-      out[k] = m;
+      if (k >= skip) out[k] = m;
     }
     return true;
   }
@@ -155,11 +158,12 @@ bool store_run(const protocol::ColumnRun& run, const uint8_t* body, size_t body_
   protocol::ZeroRunRecord record{};
   uint32_t k = 0;
   while (records.next(&record)) {  // at most count entries in all, the reader's guarantee
-    for (uint8_t z = 0; z < record.zeros; ++z) out[k++] = 0;
-    for (uint8_t l = 0; l < record.literal_count; ++l) {
+    for (uint8_t z = 0; z < record.zeros; ++z, ++k)
+      if (k >= skip) out[k] = 0;
+    for (uint8_t l = 0; l < record.literal_count; ++l, ++k) {
       const uint16_t m = protocol::load_u16(record.literals + 2u * l);
       if (m > one) return false;
-      out[k++] = m;
+      if (k >= skip) out[k] = m;
     }
   }
   return records.complete();
@@ -194,7 +198,9 @@ void on_resident_column(Session& s, const protocol::Frame& f, const protocol::Co
 }
 
 // Streaming: the next shooter's column or the one after it, each in runs in order. Answered with
-// STATUS; once the next column is complete the shot is pending and session_poll takes it.
+// STATUS, whose counts acknowledge what the target holds (the window, protocol/messages.h): a run
+// that starts at or before them is stored past them, one that cannot be used now is answered and
+// not stored. Once the next column is complete the shot is pending and session_poll takes it.
 void on_streaming_column(Session& s, const protocol::Frame& f, const protocol::ColumnRun& run) {
   // A column sent ahead of need can cross the shot that ends the solve: not an error, and nothing
   // to store; the STATUS says it is done.
@@ -204,15 +210,18 @@ void on_streaming_column(Session& s, const protocol::Frame& f, const protocol::C
   uint8_t slot = 2;
   for (uint8_t k = 0; k < 2; ++k)
     if (s.slots[k].column == run.column) slot = k;
-  if (slot == 2) return send_error(s, f.header.sequence, ErrorCode::out_of_order, run.column, s.solver.next_shooter);
+  // A column not scheduled (in flight across the shot that took it, or ahead of a change of
+  // shooter), or a run past what the column holds (one before it was lost): STATUS says where to go on.
+  if (slot == 2) return send_status(s, f.header.sequence);
   Session::Slot& target = s.slots[slot];
-  if (run.offset != target.received)
-    return send_error(s, f.header.sequence, ErrorCode::out_of_order, run.offset, target.received);
-  if (run.offset != 0 && run.shift != target.shift) return send_error(s, f.header.sequence, ErrorCode::bad_column, run.column);
-  if (!store_run(run, run_body(f), run_body_bytes(f), slot_data(s, slot)))
+  if (run.offset > target.received) return send_status(s, f.header.sequence);
+  if (target.received > 0 && run.shift != target.shift)
+    return send_error(s, f.header.sequence, ErrorCode::bad_column, run.column);
+  if (!store_run(run, run_body(f), run_body_bytes(f), slot_data(s, slot), target.received - run.offset))
     return send_error(s, f.header.sequence, ErrorCode::bad_column, run.column);
   target.shift = run.shift;
-  target.received = static_cast<uint16_t>(run.offset + run.count);
+  const uint16_t end = static_cast<uint16_t>(run.offset + run.count);  // on_column checked: at most patch_count
+  if (end > target.received) target.received = end;
   if (slot == s.next_slot && target.received == s.patch_count) s.state = TargetState::solving;
   send_status(s, f.header.sequence);
 }
@@ -284,6 +293,98 @@ void on_read_result(Session& s, const protocol::Frame& f) {
   send(s, MessageType::result, f.header.sequence, 0, out, w.size());
 }
 
+// ---- GATHER (protocol/gather.h): element rows in, element radiosities out, nothing kept per element.
+
+// Feeds a record's body (count entries from offset) to the accumulator in chunks, dense or zero runs.
+GatherError gather_body(Session& s, const protocol::GatherRecord& rec, uint16_t offset, uint16_t count) {
+  const GatherSource source = gather_source(s.solver);
+  constexpr uint16_t kChunk = 32;
+  uint16_t chunk[kChunk];
+  uint16_t filled = 0;
+  uint16_t at = offset;
+  const auto flush = [&]() {
+    const GatherError e = gather_add(s.gather, source, at, chunk, filled);
+    at = static_cast<uint16_t>(at + filled);
+    filled = 0;
+    return e;
+  };
+  const auto put = [&](uint16_t m) {
+    chunk[filled++] = m;
+    return filled == kChunk ? flush() : GatherError::none;
+  };
+  if (!rec.zero_runs) {
+    if (rec.body_bytes != 2u * count) return GatherError::bad_row;
+    for (uint16_t k = 0; k < count; ++k)
+      if (const GatherError e = put(protocol::load_u16(rec.body + 2u * k)); e != GatherError::none) return e;
+    return flush();
+  }
+  protocol::ZeroRunReader records(rec.body, rec.body_bytes, count);
+  protocol::ZeroRunRecord record{};
+  while (records.next(&record)) {  // at most count entries in all, the reader's guarantee
+    for (uint8_t z = 0; z < record.zeros; ++z)
+      if (const GatherError e = put(0); e != GatherError::none) return e;
+    for (uint8_t l = 0; l < record.literal_count; ++l)
+      if (const GatherError e = put(protocol::load_u16(record.literals + 2u * l)); e != GatherError::none) return e;
+  }
+  if (!records.complete()) return GatherError::bad_row;
+  return flush();
+}
+
+ErrorCode gather_error_code(GatherError e) {
+  return e == GatherError::out_of_order ? ErrorCode::out_of_order : ErrorCode::bad_column;
+}
+
+void on_gather(Session& s, const protocol::Frame& f) {
+  const uint16_t seq = f.header.sequence;
+  if (s.state != TargetState::done) return send_error(s, seq, ErrorCode::bad_state, 0, static_cast<uint32_t>(s.state));
+  protocol::GatherReader reader(f.payload, f.header.length, s.channel_count);
+  protocol::GatherHeader h{};
+  if (!reader.header(&h)) return send_error(s, seq, ErrorCode::bad_length);
+  const uint16_t n = s.patch_count;
+  const uint16_t most = protocol::gathered_rows_per_payload(s.memory.max_payload, s.channel_count);
+  if (h.rows == 0 || h.rows > most || h.first > 0xFFFFFFFFu - h.rows)
+    return send_error(s, seq, ErrorCode::out_of_range, h.rows, most);
+  if (h.count == 0 || h.offset >= n || h.count > n - h.offset) return send_error(s, seq, ErrorCode::out_of_range, h.offset);
+  if (h.rows > 1 && (h.offset != 0 || h.count != n)) return send_error(s, seq, ErrorCode::bad_value, 1);
+  protocol::WireWriter w(s.payload, sizeof s.payload);
+  const protocol::GatheredHeader placeholder{h.first, h.rows, 0, s.channel_count, 0};
+  uint8_t head[protocol::kGatheredHeaderBytes];
+  protocol::encode(placeholder, head, sizeof head);
+  w.bytes(head, sizeof head);  // rewritten below with the outcome
+  uint32_t saturations = 0;
+  bool complete = false;
+  for (uint16_t k = 0; k < h.rows; ++k) {
+    protocol::GatherRecord rec{};
+    if (!reader.next(&rec)) return send_error(s, seq, ErrorCode::bad_length, k);
+    if (rec.shift > kColumnShiftMax) return send_error(s, seq, ErrorCode::bad_column, k);
+    const uint32_t element = h.first + k;
+    if (h.offset == 0) {  // a row (again) from its start
+      gather_begin(s.gather, rec.shift);
+      s.gather_element = element;
+      s.gather_open = true;
+    } else if (!s.gather_open || element != s.gather_element || rec.shift != s.gather.shift || h.offset != s.gather.received) {
+      return send_error(s, seq, ErrorCode::out_of_order, h.offset, s.gather_open ? s.gather.received : 0);
+    }
+    if (const GatherError e = gather_body(s, rec, h.offset, h.count); e != GatherError::none) {
+      s.gather_open = false;
+      return send_error(s, seq, gather_error_code(e), k);
+    }
+    complete = s.gather.received == n;
+    if (!complete) continue;  // one row in pieces: the next piece continues it
+    uint32_t radiosity[kMaxChannels];
+    if (const GatherError e = gather_finish(s.gather, gather_source(s.solver), rec.reflectance, rec.emission, radiosity,
+                                            &saturations);
+        e != GatherError::none)
+      return send_error(s, seq, gather_error_code(e), k);
+    s.gather_open = false;
+    for (uint8_t c = 0; c < s.channel_count; ++c) w.u32(radiosity[c]);
+  }
+  if (!reader.done()) return send_error(s, seq, ErrorCode::bad_length, h.rows);
+  const protocol::GatheredHeader out{h.first, h.rows, static_cast<uint8_t>(complete ? 1 : 0), s.channel_count, saturations};
+  protocol::encode(out, s.payload, sizeof s.payload);
+  send(s, MessageType::gathered, seq, 0, s.payload, complete ? w.size() : protocol::kGatheredHeaderBytes);
+}
+
 void on_hello(Session& s, const protocol::Frame& f) {
   uint16_t version = 0;
   if (!protocol::decode_hello(f.payload, f.header.length, &version))
@@ -310,6 +411,7 @@ void on_frame(Session& s, const protocol::Frame& f) {
     case MessageType::solve: return on_solve(s, f);
     case MessageType::status: return send_status(s, h.sequence);
     case MessageType::read_result: return on_read_result(s, f);
+    case MessageType::gather: return on_gather(s, f);
     default: return send_error(s, h.sequence, ErrorCode::unknown_type, h.type);
   }
 }

@@ -25,6 +25,9 @@ struct BakeOptions {
   // target only (bake/target_connection.h). Its QEMU ends after the solve to complete the counts,
   // so a kept Baker does not keep a counting target for the next bake.
   bool count_instructions = false;
+  // The most streaming COLUMN requests in flight (the board may allow fewer); the solve does not
+  // depend on it, so it is no part of any stage's identity.
+  std::uint8_t window = protocol::kMaxWindow;
   Quality quality = Quality::normal;
   // Overrides of the preset; unset means the preset's value.
   std::optional<double> patch_size;  // scene units
@@ -33,6 +36,9 @@ struct BakeOptions {
   std::optional<std::string> ff_method;
   std::optional<int> ff_samples, ff_resolution, ff_bits;
   std::optional<std::string> camera;  // "eye,target,up,fov"
+  // Receiving elements per patch side (bake/element_stage.h): the patches shoot, per_side² elements
+  // each receive and are displayed. 1: off, the patches are the elements.
+  int elements = 1;
   // The lightmap (bake/lightmap_settings.h; display only): texels per scene unit, the largest
   // page side, and the layout ("atlas" or "scene").
   std::optional<double> texels_per_unit;

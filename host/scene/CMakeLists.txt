@@ -34,6 +34,7 @@ add_library(radbake_scene STATIC
   contact_lines.cpp
   surface_size.cpp
   mesher.cpp
+  elements.cpp
 )
 add_library(radbake::scene ALIAS radbake_scene)
 radbake_host_include_root(radbake_scene scene)

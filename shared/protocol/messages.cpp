@@ -13,11 +13,13 @@ const char* message_type_name(MessageType type) {
     case MessageType::solve: return "SOLVE";
     case MessageType::status: return "STATUS";
     case MessageType::read_result: return "READ_RESULT";
+    case MessageType::gather: return "GATHER";
     case MessageType::hello_reply: return "HELLO_REPLY";
     case MessageType::ok: return "OK";
     case MessageType::error: return "ERROR";
     case MessageType::status_reply: return "STATUS_REPLY";
     case MessageType::result: return "RESULT";
+    case MessageType::gathered: return "GATHERED";
   }
   return "unknown";
 }
@@ -67,6 +69,7 @@ size_t encode(const HelloReply& m, uint8_t* out, size_t capacity) {
   w.u16(m.max_payload);
   w.u8(static_cast<uint8_t>(m.link));
   w.u32(m.session);
+  w.u8(m.window);
   return w.ok() ? w.size() : 0;
 }
 
@@ -85,6 +88,7 @@ bool decode(const uint8_t* in, size_t size, HelloReply* m) {
   m->max_payload = r.u16();
   m->link = static_cast<LinkKind>(r.u8());
   m->session = r.u32();
+  m->window = r.u8();
   return r.done();
 }
 
