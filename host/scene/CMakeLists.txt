@@ -32,6 +32,7 @@ add_library(radbake_scene STATIC
   triangle_refine.cpp
   surface_quads.cpp
   contact_lines.cpp
+  delaunay_flip.cpp
   surface_size.cpp
   mesher.cpp
   elements.cpp

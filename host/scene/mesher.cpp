@@ -174,10 +174,15 @@ PatchMesh mesh_scene(const Scene& scene, const MeshOptions& options) {
       for (const auto& q : grid.quads)
         add_patch(mesh, {q[0] + base, q[1] + base, q[2] + base, q[3] + base}, id, surface.material);
     } else {
-      const TriangleMesh refined = refine_triangles(pieces_as_triangles(pieces, surface.normal),
-                                                    kTriangleEdgeFactor * size * kPatchSizeSlack);
+      const TriangleMesh refined = smoothed_clear_of_contacts(
+          refine_triangles(pieces_as_triangles(pieces, surface.normal), kTriangleEdgeFactor * size * kPatchSizeSlack), pieces,
+          surface.normal, contact_tolerance);
       const int base = append_positions(mesh, refined.positions, id);
-      for (const auto& t : refined.triangles) add_patch(mesh, {t[0] + base, t[1] + base, t[2] + base}, id, surface.material);
+      for (std::vector<int> p :
+           merge_slivers(refined, pieces, surface.normal, contact_tolerance, kMinInradius * mesh.patch_size)) {
+        for (int& v : p) v += base;
+        add_patch(mesh, p, id, surface.material);
+      }
     }
     if (material.texture >= 0) texture_patches(mesh, first_patch, scene, surface, material);
   }

@@ -37,6 +37,12 @@ namespace radbake::scene {
 // A triangle patch's longest edge may be this many patch sizes: the diagonal of a patch-sized square.
 inline constexpr double kTriangleEdgeFactor = 1.4142135623730951;
 
+// A triangle patch of a surface cut along contact segments is merged with a neighbour when its
+// incircle is narrower than this many patch sizes (scene/contact_lines.h, merge_slivers): the
+// atlas's default density is 4 texels per patch size (lightmap/atlas.h), and a disc of diameter
+// √2 texels always holds a texel centre, so radius patch_size / (4√2).
+inline constexpr double kMinInradius = 0.1767766952966369;
+
 struct MeshOptions {
   double patch_size = 0.0;  // scene units; 0: default_patch_size(scene)
   // Relative to the scene's extent: geometry this close to a surface's plane touches it, and the

@@ -2,7 +2,9 @@
 // floor, a cabinet against a wall, a thin shelf in a wall) is split along the contact lines, so
 // no patch has corners on both sides of one; geometry within the tolerance of the plane counts as
 // touching, farther does not; a contact along the surface's own boundary cuts nothing.
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -12,6 +14,7 @@
 
 #include "mesh_checks.h"
 #include "scene/contact_lines.h"
+#include "scene/delaunay_flip.h"
 #include "scene/mesher.h"
 #include "scene/surface_size.h"
 
@@ -61,7 +64,8 @@ int floor_of(Builder& b) { return b.add("floor", {{0, 0, 0}, {0, 0, 4}, {4, 0, 4
 int wall_of(Builder& b) { return b.add("wall", {{0, 0, 0}, {4, 0, 0}, {4, 3, 0}, {0, 3, 0}}); }
 
 // The patches of `surface` with corners on both sides (farther than 1e-9) of the line through
-// `point` along `direction` in the surface's plane (contacts are cut as whole lines).
+// `point` along `direction` in the surface's plane (contacts square to the surface are cut as
+// whole lines).
 int patches_across(const PatchMesh& mesh, int surface, glm::dvec3 point, glm::dvec3 direction) {
   int count = 0;
   for (const Patch& p : mesh.patches) {
@@ -163,21 +167,92 @@ TEST(ContactLines, ContactAlongTheBoundaryCutsNothing) {
   EXPECT_EQ(patches_of(mesh, wall), 6);
 }
 
-TEST(ContactLines, TurnedBoxSplitsTheFloorAlongItsFootprint) {
-  Builder b;
-  const int floor = floor_of(b);
-  // A square footprint turned by 30°, as the Cornell box's blocks are.
-  const double c = std::cos(0.5235987755982988), s = std::sin(0.5235987755982988);
+// A square footprint turned by `angle` about (x, z) on the floor: its four sides, no bottom (the
+// Cornell box's blocks have none).
+std::vector<glm::dvec3> turned_box(Builder& b, const std::string& name, double x, double z, double side, double angle) {
+  const double c = std::cos(angle), s = std::sin(angle);
   std::vector<glm::dvec3> corners;
   for (const auto& [u, v] : std::vector<std::pair<double, double>>{{-0.5, -0.5}, {0.5, -0.5}, {0.5, 0.5}, {-0.5, 0.5}})
-    corners.push_back({2.0 + c * u - s * v, 0.0, 2.0 + s * u + c * v});
+    corners.push_back({x + side * (c * u - s * v), 0.0, z + side * (s * u + c * v)});
   for (std::size_t k = 0; k < 4; ++k) {
     const glm::dvec3 a = corners[k], d = corners[(k + 1) % 4];
-    b.add("side" + std::to_string(k), {a, d, d + glm::dvec3(0, 1, 0), a + glm::dvec3(0, 1, 0)});
+    b.add(name + std::to_string(k), {a, d, d + glm::dvec3(0, 1, 0), a + glm::dvec3(0, 1, 0)});
   }
+  return corners;
+}
+
+// The patches of `surface` with a point of the segment a–b (at 1/64 steps, ends excluded) strictly
+// inside them (farther than 1e-9 inside every edge): 0 when the segment runs along patch edges.
+int patches_straddling(const PatchMesh& mesh, int surface, glm::dvec3 a, glm::dvec3 b) {
+  int count = 0;
+  for (const Patch& p : mesh.patches) {
+    if (p.surface != surface) continue;
+    bool straddles = false;
+    for (int i = 1; i < 64 && !straddles; ++i) {
+      const glm::dvec3 x = a + (b - a) * (i / 64.0);
+      bool inside = true;
+      for (int k = 0; k < p.vertex_count && inside; ++k) {
+        const glm::dvec3& u = mesh.positions[static_cast<std::size_t>(p.vertices[static_cast<std::size_t>(k)])];
+        const glm::dvec3& w =
+            mesh.positions[static_cast<std::size_t>(p.vertices[static_cast<std::size_t>((k + 1) % p.vertex_count)])];
+        inside = glm::dot(glm::cross(w - u, x - u), p.normal) > 1e-9 * glm::length(w - u);
+      }
+      straddles = inside;
+    }
+    count += straddles;
+  }
+  return count;
+}
+
+// The smallest width of a convex patch: over its edges, the farthest corner from that edge's line.
+double patch_width(const PatchMesh& mesh, const Patch& p) {
+  double width = std::numeric_limits<double>::infinity();
+  for (int k = 0; k < p.vertex_count; ++k) {
+    const glm::dvec3& u = mesh.positions[static_cast<std::size_t>(p.vertices[static_cast<std::size_t>(k)])];
+    const glm::dvec3& w =
+        mesh.positions[static_cast<std::size_t>(p.vertices[static_cast<std::size_t>((k + 1) % p.vertex_count)])];
+    if (glm::length(w - u) < 1e-12) continue;
+    double farthest = 0.0;
+    for (int j = 0; j < p.vertex_count; ++j)
+      farthest = std::max(farthest, glm::length(glm::cross(
+                                        glm::normalize(w - u),
+                                        mesh.positions[static_cast<std::size_t>(p.vertices[static_cast<std::size_t>(j)])] - u)));
+    width = std::min(width, farthest);
+  }
+  return width;
+}
+
+TEST(ContactLines, TurnedBoxSplitsTheFloorAlongItsFootprintAndNoFurther) {
+  Builder b;
+  const int floor = floor_of(b);
+  // Turned by 30°, as the Cornell box's blocks are (by 17°).
+  const std::vector<glm::dvec3> corners = turned_box(b, "side", 2.0, 2.0, 1.0, 0.5235987755982988);
   const PatchMesh mesh = mesh_scene(b.scene, {.patch_size = 1.0, .min_pieces_across = 0});
-  for (std::size_t k = 0; k < 4; ++k)
-    EXPECT_EQ(patches_across(mesh, floor, corners[k], corners[(k + 1) % 4] - corners[k]), 0) << k;
+  for (std::size_t k = 0; k < 4; ++k) EXPECT_EQ(patches_straddling(mesh, floor, corners[k], corners[(k + 1) % 4]), 0) << k;
+  // Each side cuts the pieces it runs through, no more: the last one cut (3 → 0) lies between the
+  // earlier cuts through corners 3 and 0, so the floor beyond them, on its line, is not cut.
+  const glm::dvec3 d = corners[0] - corners[3];
+  EXPECT_GT(patches_straddling(mesh, floor, corners[0] + 0.05 * d, corners[0] + 1.0 * d), 0);
+  EXPECT_GT(patches_straddling(mesh, floor, corners[3] - 1.0 * d, corners[3] - 0.05 * d), 0);
+  EXPECT_NEAR(patch_area(mesh, floor), 16.0, 1e-12);
+  expect_well_formed(b.scene, mesh);
+}
+
+// Two boxes turned opposite ways, as the Cornell box's two blocks are (by 16.6° and −17.2°): whole
+// lines through their eight sides would cross each other all over the floor, some near a corner
+// of the other box (the Cornell floor had 12 patches without a texel). Cut along the sides only, no floor patch is thinner than a
+// lightmap texel at the atlas's default density (4 texels per patch side: lightmap/atlas.h), so every one holds a texel centre.
+TEST(ContactLines, TwoTurnedBoxesLeaveNoPatchThinnerThanATexel) {
+  Builder b;
+  const int floor = floor_of(b);
+  turned_box(b, "short", 1.2, 1.3, 0.9, 0.2897);
+  turned_box(b, "tall", 2.8, 2.6, 0.9, -0.3002);
+  const double patch_size = 0.25;
+  const PatchMesh mesh = mesh_scene(b.scene, {.patch_size = patch_size, .min_pieces_across = 0});
+  double thinnest = std::numeric_limits<double>::infinity();
+  for (const Patch& p : mesh.patches)
+    if (p.surface == floor) thinnest = std::min(thinnest, patch_width(mesh, p));
+  EXPECT_GE(thinnest, patch_size / 4.0);
   EXPECT_NEAR(patch_area(mesh, floor), 16.0, 1e-12);
   expect_well_formed(b.scene, mesh);
 }
@@ -209,6 +284,22 @@ TEST(ContactLines, SplitSharesEachNewPointBetweenNeighbours) {
   EXPECT_EQ(split.polygons.size(), 4u);
   EXPECT_EQ(split.positions.size(), 9u);
   ASSERT_TRUE(pieces_as_quads(split, {0, 0, 1}).has_value());
+}
+
+// scene/delaunay_flip.h: a kite cut along its long diagonal gets the short one (the far corner
+// lies inside the other triangle's circumcircle); a triangle alone stays.
+TEST(DelaunayFlip, KiteTakesItsShortDiagonal) {
+  const std::vector<glm::dvec2> points{{0, 0}, {2, -0.5}, {4, 0}, {2, 0.5}};
+  const auto flipped = flip_to_delaunay(points, {{0, 1, 2}, {0, 2, 3}});
+  ASSERT_EQ(flipped.size(), 2u);
+  for (const auto& t : flipped) {
+    EXPECT_TRUE(std::find(t.begin(), t.end(), 1) != t.end() && std::find(t.begin(), t.end(), 3) != t.end());
+    EXPECT_FALSE(std::find(t.begin(), t.end(), 0) != t.end() && std::find(t.begin(), t.end(), 2) != t.end());
+  }
+  // Fixed (a contact), the long diagonal stays.
+  const auto kept = flip_to_delaunay(points, {{0, 1, 2}, {0, 2, 3}},
+                                     [](int a, int b) { return std::min(a, b) == 0 && std::max(a, b) == 2; });
+  EXPECT_EQ(kept, (std::vector<std::array<int, 3>>{{0, 1, 2}, {0, 2, 3}}));
 }
 
 }  // namespace

@@ -129,8 +129,9 @@ TEST(CornellBoxObj, MeshesAtSixteenPatchesPerWallSideByDefault) {
   for (const Patch& p : mesh.patches) {
     if (p.surface == 0) {
       ++floor_patches;
-      // Split along the two turned blocks' footprints (scene/contact_lines.h): triangles.
-      EXPECT_EQ(p.vertex_count, 3);
+      // Split along the two turned blocks' footprints (scene/contact_lines.h): triangles, and
+      // quads where a triangle too thin for a texel was merged with its neighbour.
+      EXPECT_TRUE(p.vertex_count == 3 || p.vertex_count == 4);
     }
   }
   EXPECT_GT(floor_patches, 256);
