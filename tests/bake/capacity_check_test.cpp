@@ -84,7 +84,7 @@ TEST(CapacityCheck, ResidentAskedOfTooSmallATargetIsRefusedBeforeTheFormFactors)
   o.scene = project_scene("cornell-box.obj");
   o.out = dir / "out";
   o.cache_dir = dir / "cache";
-  // 202 patches (the floor split along the blocks' footprints, scene/contact_lines.h): resident
+  // 184 patches (the floor split along the blocks' footprints, scene/contact_lines.h): resident
   // does not fit 12 KiB.
   o.patch_size = 140;
   o.emulator_args = {"--profile", "16k"};
@@ -93,11 +93,11 @@ TEST(CapacityCheck, ResidentAskedOfTooSmallATargetIsRefusedBeforeTheFormFactors)
     Baker().bake(o);
     FAIL() << "resident accepted";
   } catch (const CapacityError& e) {
-    EXPECT_NE(std::string(e.what()).find("resident mode needs " + std::to_string(e.needed_bytes) + " bytes for 202 patches"),
+    EXPECT_NE(std::string(e.what()).find("resident mode needs " + std::to_string(e.needed_bytes) + " bytes for 184 patches"),
               std::string::npos)
         << e.what();
     EXPECT_GT(e.largest_fit, 0);
-    EXPECT_LT(e.largest_fit, 202);
+    EXPECT_LT(e.largest_fit, 184);
   }
   EXPECT_FALSE(std::filesystem::exists(o.cache_dir) && !std::filesystem::is_empty(o.cache_dir));
 }

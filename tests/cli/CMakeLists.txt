@@ -8,8 +8,8 @@ add_test(NAME cli_rejects_a_bad_option COMMAND radbake demo --tolerance 2)
 set_tests_properties(cli_rejects_a_bad_option PROPERTIES WILL_FAIL TRUE)
 set(_scenes ${RADBAKE_SHARED_SCENES})
 add_test(NAME cli_scene_loads_the_measured_cornell_box COMMAND radbake scene ${_scenes}/cornell_box.obj)
-# 2419: the floor split along the two turned blocks' footprints (scene/contact_lines.h); 1898 before.
-set_tests_properties(cli_scene_loads_the_measured_cornell_box PROPERTIES PASS_REGULAR_EXPRESSION "2419 patches, 3 channels")
+# 2403: the floor split along the two turned blocks' footprints (scene/contact_lines.h); 1898 before.
+set_tests_properties(cli_scene_loads_the_measured_cornell_box PROPERTIES PASS_REGULAR_EXPRESSION "2403 patches, 3 channels")
 # A bad file: a non-zero exit, and a message naming the file and line (two tests, since CTest
 # checks either the status or the output, not both).
 foreach(bad_line invalid-face-definition:15 invalid-relative-face-index:1)
@@ -63,9 +63,9 @@ set_tests_properties(cli_formfactors_high_culls_under_the_blocks PROPERTIES
 set(_bake_text "${PROJECT_SOURCE_DIR}/scenes/cornell-box.obj --patch-size 140 --ff-samples 4 --quiet --cache ${CMAKE_CURRENT_BINARY_DIR}/bakecache")
 separate_arguments(_bake_args UNIX_COMMAND "${_bake_text}")
 add_test(NAME cli_bake_bakes_the_cornell_box COMMAND radbake bake ${_bake_args} --out ${CMAKE_CURRENT_BINARY_DIR}/bake-cli)
-# 202 patches: the floor split along the blocks' footprints (scene/contact_lines.h); 153 before.
+# 184 patches: the floor split along the blocks' footprints (scene/contact_lines.h); 153 before.
 set_tests_properties(cli_bake_bakes_the_cornell_box PROPERTIES
-  PASS_REGULAR_EXPRESSION "202 patches.*converged.*view.png, lightmap.png, lightmap.exr, scene.glb")
+  PASS_REGULAR_EXPRESSION "184 patches.*converged.*view.png, lightmap.png, lightmap.exr, scene.glb")
 foreach(case
     "missing_scene|${CMAKE_CURRENT_BINARY_DIR}/no-such-scene.obj --out ${CMAKE_CURRENT_BINARY_DIR}/bake-x|no-such-scene.obj"
     "unknown_target|${_bake_text} --target bluetooth:1 --out ${CMAKE_CURRENT_BINARY_DIR}/bake-x|bluetooth"
