@@ -11,9 +11,12 @@
 //   edge is longer than √2 × patch_size (with the same 1% slack): a triangle patch is at most half
 //   a patch-sized square, so a split wall gets twice as many patches as a gridded one, not four
 //   times (bisection halves areas: a ≤ patch_size bound lands on quarter squares).
-// - Before either, a surface is split along the lines where other geometry touches it (a box on
-//   the floor, a cabinet against the wall: scene/contact_lines.h), so no patch straddles a contact;
-//   optionally its patch size is no larger than its own longest side / N (scene/surface_size.h).
+// - Before either, a surface is split where other geometry touches it (a box on the floor, a
+//   cabinet against the wall: scene/contact_lines.h), so no patch straddles a contact: along whole
+//   lines where the contacts are square to the surface (it stays a grid), along the contacts'
+//   segments where one is at an angle (triangles, improved and merged so each holds a lightmap
+//   texel); optionally its patch size is no larger than its own longest side / N
+//   (scene/surface_size.h).
 // - Either way vertices are shared across each surface (vertex interpolation works) and no vertex
 //   lies inside another patch's edge (no T-junction inside a surface). Vertices are never shared
 //   between surfaces: radiosity is discontinuous at a crease or a change of material.

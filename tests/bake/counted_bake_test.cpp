@@ -202,8 +202,9 @@ TEST(CountedBake, TheCornellBoxCountedSolvesAsUncountedWithinTheInnerLoopsBounds
   // docs/firmware-benchmarks.md counts the ideal path, on the same build of solver_shoot (0x510
   // bytes): 1b1a–1b22, 1d9a–1dc6, 1dce–1e22, 1e32–1e44, 1e5e–1e6a. The dearest is the ideal path.
   const double receivers = static_cast<double>(counted.report.scene.patches_solved);
-  // 117 (82 before): the floor is split along the blocks' footprints (scene/contact_lines.h).
-  ASSERT_EQ(receivers, 117);
+  // 95 (82 unsplit): the floor is split along the blocks' footprints, only as far as each side
+  // runs (scene/contact_lines.h; 117 with whole-line cuts).
+  ASSERT_EQ(receivers, 95);
   const ShotCost cost = kShotCost.at("m3");
   const double median = n["per_shot_median"].get<double>();
   EXPECT_GE(median, cost.fixed + 68 * receivers);
