@@ -31,6 +31,9 @@ add_library(radbake_scene STATIC
   quad_grid.cpp
   triangle_refine.cpp
   surface_quads.cpp
+  contact_lines.cpp
+  delaunay_flip.cpp
+  surface_size.cpp
   mesher.cpp
   elements.cpp
 )

@@ -11,6 +11,12 @@
 //   edge is longer than √2 × patch_size (with the same 1% slack): a triangle patch is at most half
 //   a patch-sized square, so a split wall gets twice as many patches as a gridded one, not four
 //   times (bisection halves areas: a ≤ patch_size bound lands on quarter squares).
+// - Before either, a surface is split where other geometry touches it (a box on the floor, a
+//   cabinet against the wall: scene/contact_lines.h), so no patch straddles a contact: along whole
+//   lines where the contacts are square to the surface (it stays a grid), along the contacts'
+//   segments where one is at an angle (triangles, improved and merged so each holds a lightmap
+//   texel); optionally its patch size is no larger than its own longest side / N
+//   (scene/surface_size.h).
 // - Either way vertices are shared across each surface (vertex interpolation works) and no vertex
 //   lies inside another patch's edge (no T-junction inside a surface). Vertices are never shared
 //   between surfaces: radiosity is discontinuous at a crease or a change of material.
@@ -27,14 +33,30 @@
 #include <glm/vec3.hpp>
 
 #include "scene/scene.h"
+#include "scene/surface_size.h"
 
 namespace radbake::scene {
 
 // A triangle patch's longest edge may be this many patch sizes: the diagonal of a patch-sized square.
 inline constexpr double kTriangleEdgeFactor = 1.4142135623730951;
 
+// A triangle patch of a surface cut along contact segments is merged with a neighbour when its
+// incircle is narrower than this many patch sizes (scene/contact_lines.h, merge_slivers): the
+// atlas's default density is 4 texels per patch size (lightmap/atlas.h), and a disc of diameter
+// √2 texels always holds a texel centre, so radius patch_size / (4√2).
+inline constexpr double kMinInradius = 0.1767766952966369;
+
 struct MeshOptions {
   double patch_size = 0.0;  // scene units; 0: default_patch_size(scene)
+  // Relative to the scene's extent: geometry this close to a surface's plane touches it, and the
+  // surface is split along it (scene/contact_lines.h). 0 splits along exact contacts only;
+  // negative: no splitting (the grid rule alone).
+  double contact_tolerance = 1e-3;
+  // Each surface's patches are at most its longest side / this (scene/surface_size.h), so a small
+  // object gets patches of its own scale; 0: patch_size alone. Off by default: it cuts a small
+  // surface finer than its neighbour (the Cornell light and its ceiling), and they then no longer
+  // meet vertex to vertex; kMinPiecesAcross is the measured value to ask for.
+  int min_pieces_across = 0;
 };
 
 // The scene's extent / 16.
