@@ -1,3 +1,7 @@
+# One object per file (no unity build, CMakeLists.txt): joined, GCC 12 under the asan preset's -O1
+# and sanitizers warns of a memset of 2^64 - 101 bytes in std::fill (-Wstringop-overflow, a false
+# positive of its inlining; each file alone compiles clean).
+set(CMAKE_UNITY_BUILD OFF)
 # The baked scene as binary glTF, read back by tinygltf and checked by the Khronos validator, which
 # runs from tools/gltf-validator (scripts/setup installs it).
 find_package(TinyGLTF REQUIRED)
