@@ -30,7 +30,8 @@ struct BakeOptions {
   std::uint8_t window = protocol::kMaxWindow;
   Quality quality = Quality::normal;
   // Overrides of the preset; unset means the preset's value.
-  std::optional<double> patch_size;  // scene units
+  std::optional<double> patch_size;       // scene units
+  std::optional<double> contact_grading;  // patch sizes (scene::MeshOptions::contact_grading); default its default
   std::optional<double> tolerance;
   std::optional<std::uint32_t> max_shots;
   std::optional<std::string> ff_method;

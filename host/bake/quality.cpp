@@ -33,7 +33,7 @@ BakeSettings preset(Quality quality) {
     case Quality::draft:
       // The fast end of the front: under a second, 9 % view error. 12 bits and 1e-3 send 30 % fewer
       // bytes than 16 and 1e-4 for 0.4 % more error (0.0923 against 0.0919): what counts on a slow link.
-      s.patches_per_extent = 8;
+      s.patches_per_scale = 8;
       s.form_factors.name = "high";
       s.form_factors.samples = 4;
       s.form_factor_bits = 12;
@@ -42,7 +42,7 @@ BakeSettings preset(Quality quality) {
     case Quality::normal:
       // A quarter of draft's error for about ten times its time (4.5 s against 0.43 s). 1e-3 costs 1 % more error, 1e-2 a
       // quarter more (0.0292); 1e-5 and 12 or 16 bits are the same view (0.0232).
-      s.patches_per_extent = 16;
+      s.patches_per_scale = 16;
       s.form_factors.name = "high";
       s.form_factors.samples = 4;
       s.form_factor_bits = 16;
@@ -50,8 +50,8 @@ BakeSettings preset(Quality quality) {
       break;
     case Quality::high:
       // Half normal's error for about three times its time; the finest mesh below the bench's
-      // reference (extent/24), so the finest its figures can vouch for.
-      s.patches_per_extent = 20;
+      // reference (scale/24), so the finest its figures can vouch for.
+      s.patches_per_scale = 20;
       s.form_factors.name = "high";
       s.form_factors.samples = 4;
       s.form_factor_bits = 16;

@@ -18,7 +18,7 @@ Quality parse_quality(std::string_view text);
 const char* to_string(Quality quality);
 
 struct BakeSettings {
-  double patches_per_extent = 16;  // patch size = scene extent / this
+  double patches_per_scale = 16;  // patch size = Scene::mesh_scale() / this
   FormFactorMethod form_factors;
   int form_factor_bits = 16;
   double tolerance = 1e-4;  // unshot fraction of the emitted power at which the solve stops

@@ -9,7 +9,8 @@ namespace radbake::bake {
 ResolvedSettings resolve_settings(const BakeOptions& o, const scene::Scene& scene) {
   const BakeSettings p = preset(o.quality);
   ResolvedSettings s;
-  s.patch_size = o.patch_size.value_or(scene.extent() / p.patches_per_extent);
+  s.patch_size = o.patch_size.value_or(scene.mesh_scale() / p.patches_per_scale);
+  s.contact_grading = o.contact_grading.value_or(scene::kContactGrading);
   s.form_factors = p.form_factors;
   if (o.ff_method) s.form_factors.name = *o.ff_method;
   if (o.ff_samples) s.form_factors.samples = *o.ff_samples;
@@ -21,6 +22,8 @@ ResolvedSettings resolve_settings(const BakeOptions& o, const scene::Scene& scen
   s.lightmap_texels_per_patch = p.lightmap_texels_per_patch;
   if (!(s.patch_size > 0) || !std::isfinite(s.patch_size))
     throw std::invalid_argument("patch size " + std::to_string(s.patch_size) + " is not a positive length");
+  if (!(s.contact_grading >= 0 && s.contact_grading <= 1))
+    throw std::invalid_argument("contact grading " + std::to_string(s.contact_grading) + " is not in [0, 1] patch sizes");
   if (!(s.tolerance > 0 && s.tolerance < 1))
     throw std::invalid_argument("tolerance " + std::to_string(s.tolerance) + " is not in (0, 1)");
   if (s.form_factor_bits < 1 || s.form_factor_bits > 16)

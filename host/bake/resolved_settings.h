@@ -6,12 +6,14 @@
 #include "bake/bake_options.h"
 #include "bake/lightmap_settings.h"
 #include "formfactor/method.h"
+#include "scene/mesher.h"
 #include "scene/scene.h"
 
 namespace radbake::bake {
 
 struct ResolvedSettings {
-  double patch_size = 0;  // scene units
+  double patch_size = 0;                            // scene units
+  double contact_grading = scene::kContactGrading;  // the row beside a standing contact, in patch sizes
   FormFactorMethod form_factors;
   int form_factor_bits = 16;
   double tolerance = 0;

@@ -65,15 +65,16 @@ LoadedScene run_load_stage(const std::filesystem::path& file, const std::string&
   return r;
 }
 
-MeshedScene run_mesh_stage(const std::filesystem::path& file, const scene::Scene& scene, double patch_size) {
-  scene::PatchMesh mesh = scene::mesh_scene(scene, {patch_size});
+MeshedScene run_mesh_stage(const std::filesystem::path& file, const scene::Scene& scene, double patch_size,
+                           double contact_grading) {
+  scene::PatchMesh mesh = scene::mesh_scene(scene, {.patch_size = patch_size, .contact_grading = contact_grading});
   if (mesh.patches.empty()) throw std::invalid_argument(file.string() + ": no surface reflects or emits: nothing to solve");
   FormFactorScene ff_scene = form_factor_scene(mesh);
   return {std::move(mesh), std::move(ff_scene)};
 }
 
 SceneReport scene_report(const std::filesystem::path& file, const LoadedScene& loaded, const scene::PatchMesh& mesh,
-                         double patch_size) {
+                         double patch_size, double contact_grading) {
   const scene::Scene& scene = loaded.scene;
   SceneReport r;
   r.file = file.string();
@@ -83,6 +84,7 @@ SceneReport scene_report(const std::filesystem::path& file, const LoadedScene& l
   r.occluder_surfaces = mesh.occluder_surfaces.size();
   r.occluder_faces = mesh.occluder_faces.size();
   r.patch_size = patch_size;
+  r.contact_grading = contact_grading;
   r.patches = mesh.patches.size();
   r.channels = mesh.channel_count();
   r.warnings = loaded.warnings;
@@ -146,6 +148,7 @@ void to_json(nlohmann::json& j, const SceneReport& r) {
        {"occluder_surfaces", r.occluder_surfaces},
        {"occluder_faces", r.occluder_faces},
        {"patch_size", r.patch_size},
+       {"contact_grading", r.contact_grading},
        {"patches", r.patches},
        {"channels", r.channels},
        {"warnings", r.warnings},
@@ -160,6 +163,7 @@ void from_json(const nlohmann::json& j, SceneReport& r) {
   read_keys(j, "file", r.file, "surfaces", r.surfaces, "occluder_surfaces", r.occluder_surfaces, "occluder_faces",
             r.occluder_faces, "patch_size", r.patch_size, "patches", r.patches, "channels", r.channels, "warnings", r.warnings,
             "reflectance_ceiling", r.reflectance_ceiling, "patches_solved", r.patches_solved);
+  r.contact_grading = j.value("contact_grading", 0.0);  // absent in reports from before the grading
   read_keys(j.at("units"), "metres_per_unit", r.metres_per_unit, "source", r.units_source);
   r.surfaces_dropped.clear();
   for (const nlohmann::json& d : j.at("surfaces_dropped")) {

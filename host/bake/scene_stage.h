@@ -34,7 +34,8 @@ struct MeshedScene {
 };
 
 // Throws std::invalid_argument naming `file` when no surface reflects or emits.
-MeshedScene run_mesh_stage(const std::filesystem::path& file, const scene::Scene& scene, double patch_size);
+MeshedScene run_mesh_stage(const std::filesystem::path& file, const scene::Scene& scene, double patch_size,
+                           double contact_grading = scene::kContactGrading);
 
 struct DroppedSurface {
   std::string surface;
@@ -60,7 +61,8 @@ struct SceneReport {
   double metres_per_unit = 1;
   std::string units_source;  // "format", "option", "guessed"
   std::size_t surfaces = 0, occluder_surfaces = 0, occluder_faces = 0;
-  double patch_size = 0;  // scene units
+  double patch_size = 0;       // scene units
+  double contact_grading = 0;  // patch sizes (scene::MeshOptions::contact_grading)
   std::size_t patches = 0;
   int channels = 0;
   std::vector<std::string> warnings;
@@ -91,6 +93,6 @@ void from_json(const nlohmann::json& j, SurfaceReport& r);  // throws nlohmann::
 std::vector<SurfaceReport> surface_reports(const scene::Scene& scene, const scene::PatchMesh& mesh);
 
 SceneReport scene_report(const std::filesystem::path& file, const LoadedScene& loaded, const scene::PatchMesh& mesh,
-                         double patch_size);
+                         double patch_size, double contact_grading = scene::kContactGrading);
 
 }  // namespace radbake::bake

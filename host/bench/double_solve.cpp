@@ -18,6 +18,8 @@ double seconds_since(Clock::time_point start) { return std::chrono::duration<dou
 
 double scene_extent(const std::filesystem::path& scene) { return bake::run_load_stage(scene, "").scene.extent(); }
 
+double scene_mesh_scale(const std::filesystem::path& scene) { return bake::run_load_stage(scene, "").scene.mesh_scale(); }
+
 DoubleSolve solve_in_double(const std::filesystem::path& scene_path, const DoubleSolveSpec& spec) {
   DoubleSolve out;
   auto start = Clock::now();
@@ -25,7 +27,6 @@ DoubleSolve solve_in_double(const std::filesystem::path& scene_path, const Doubl
   // reference is the scene a bake would solve.
   bake::LoadedScene loaded = bake::run_load_stage(scene_path, "");
   const scene::Scene& scene = loaded.scene;
-  out.extent = scene.extent();
   out.seconds.load = seconds_since(start);
 
   start = Clock::now();

@@ -35,14 +35,16 @@ struct DoubleSolve {
   StageSeconds seconds;               // load, mesh, form_factors, solve
   std::int64_t row_ops = 0;
   bool converged = false;
-  double extent = 0;  // the scene's, for patch sizes relative to it
 };
 
 // Throws what the scene loader, the form-factor method or the solver throw (bad file, bad
 // parameters); and std::runtime_error when the solve does not converge, since the reference must.
 DoubleSolve solve_in_double(const std::filesystem::path& scene, const DoubleSolveSpec& spec);
 
-// The scene's extent (the bake's patch sizes are shares of it).
+// The scene's mesh scale (Scene::mesh_scale: the bake's patch sizes are shares of it).
+double scene_mesh_scale(const std::filesystem::path& scene);
+
+// The scene's extent (Scene::extent, its longest side): a patch size above it keeps every cell.
 double scene_extent(const std::filesystem::path& scene);
 
 }  // namespace radbake::bench

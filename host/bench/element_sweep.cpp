@@ -9,15 +9,15 @@ Sweep make_element_sweep(const ElementGrid& grid) {
   std::vector<SweepPoint> points;
   for (const SweepPoint& p : s.points)
     if (p.preset == "normal") points.push_back(p);  // what the target is measured against
-  for (const int per_extent : grid.per_extent)
+  for (const int per_scale : grid.per_scale)
     for (const int k : grid.per_side) {
-      const std::string n = std::to_string(per_extent), kk = std::to_string(k);
+      const std::string n = std::to_string(per_scale), kk = std::to_string(k);
       SweepPoint p;
       p.name = "elements-" + kk + "-extent-" + n;
       p.knob = "elements";
-      p.value = kk + " x " + kk + ", extent/" + n;
+      p.value = kk + " x " + kk + ", scale/" + n;
       p.bake_args = {"--quality", "normal", "--elements", kk};
-      p.patches_per_extent = per_extent;
+      p.patches_per_scale = per_scale;
       points.push_back(p);
     }
   s.points = std::move(points);

@@ -20,9 +20,9 @@ struct SweepPoint {
   // Solve in double precision on the host (reference/) instead of on the target: the bake's mesh
   // and form factors at normal settings, the target's rule (Southwell) at its tolerance.
   bool double_solver = false;
-  // Patch size as a share of the scene's extent (the bench turns it into --patch-size, since the
-  // extent is the scene's); 0: the preset's.
-  double patches_per_extent = 0;
+  // Patch size as a share of the scene's mesh scale (Scene::mesh_scale; the bench turns it into
+  // --patch-size, since the scale is the scene's); 0: the preset's.
+  double patches_per_scale = 0;
   // A QEMU board ("m3") the point bakes on (--target qemu:BOARD): the bench skips the point, saying
   // why, when the board's image is not built or the bake on it fails, since the sweep's other
   // points do not need it.
@@ -30,7 +30,7 @@ struct SweepPoint {
 };
 
 struct ReferenceSpec {
-  double patches_per_extent = 32;  // finer than any point
+  double patches_per_scale = 32;  // finer than any point
   FormFactorMethod form_factors;
   double tolerance = 1e-12;  // relative residual of the Gauss–Seidel solve
 };

@@ -102,8 +102,13 @@ void add_bake_command(CLI::App& app) {
   cmd->add_option("--quality", o->quality, "Preset: draft, normal (default) or high")
       ->check(CLI::IsMember({"draft", "normal", "high"}));
   cmd->add_option("--patch-size", o->bake.patch_size,
-                  "Target patch size in scene units (default: the preset's share of the extent)")
+                  "Target patch size in scene units (default: the preset's share of the scene's mesh scale, the side of the "
+                  "cube with its bounding box's surface area)")
       ->check(CLI::PositiveNumber);
+  cmd->add_option("--contact-grading", o->bake.contact_grading,
+                  "Width of the row of patches beside each contact where an object stands on or against a surface, in "
+                  "patch sizes (default 0.25; 0: no graded row)")
+      ->check(CLI::Range(0.0, 1.0));
   cmd->add_option("--tolerance", o->bake.tolerance, "Stop when this fraction of the emitted power is left unshot")
       ->check(CLI::Range(1e-12, 0.5));
   cmd->add_option("--max-shots", o->bake.max_shots, "Shot limit of the solve");

@@ -88,8 +88,8 @@ BenchRow row_of(const bench::SweepPoint& p) {
   return row;
 }
 
-double patch_size_of(const bench::SweepPoint& p, double extent) {
-  return extent / (p.patches_per_extent > 0 ? p.patches_per_extent : bake::preset(bake::Quality::normal).patches_per_extent);
+double patch_size_of(const bench::SweepPoint& p, double scale) {
+  return scale / (p.patches_per_scale > 0 ? p.patches_per_scale : bake::preset(bake::Quality::normal).patches_per_scale);
 }
 
 // A point measured but not yet compared: the reference is solved after every bake, since a child
@@ -104,13 +104,13 @@ struct MeasuredPoint {
 };
 
 // The point solved in doubles on the host, with the normal preset's mesh, form factors and tolerance.
-MeasuredPoint double_point(const bench::SweepPoint& p, const fs::path& scene, double extent, const fs::path& points_dir) {
+MeasuredPoint double_point(const bench::SweepPoint& p, const fs::path& scene, double scale, const fs::path& points_dir) {
   const bake::BakeSettings normal = bake::preset(bake::Quality::normal);
   MeasuredPoint m{row_of(p),
                   {},
                   points_dir / p.name,
                   std::nullopt,
-                  bench::solve_in_double(scene, {patch_size_of(p, extent), normal.form_factors, "southwell", normal.tolerance})};
+                  bench::solve_in_double(scene, {patch_size_of(p, scale), normal.form_factors, "southwell", normal.tolerance})};
   const bench::DoubleSolve& d = *m.in_process;
   m.field = d.field;
   m.row.patches = static_cast<int>(d.field.size());
@@ -122,9 +122,9 @@ MeasuredPoint double_point(const bench::SweepPoint& p, const fs::path& scene, do
   return m;
 }
 
-MeasuredPoint baked_point(const bench::SweepPoint& p, const fs::path& scene, double extent, const fs::path& points_dir) {
+MeasuredPoint baked_point(const bench::SweepPoint& p, const fs::path& scene, double scale, const fs::path& points_dir) {
   std::vector<std::string> args = p.bake_args;
-  if (p.patches_per_extent > 0) args.insert(args.end(), {"--patch-size", std::to_string(patch_size_of(p, extent))});
+  if (p.patches_per_scale > 0) args.insert(args.end(), {"--patch-size", std::to_string(patch_size_of(p, scale))});
   args.emplace_back("--no-cache");  // form factors computed every time: their cost is what is measured
   const fs::path dir = points_dir / p.name;
   fs::remove_all(dir);  // a bake into a folder holding an earlier one would reuse its stages (the stage rule)
@@ -175,7 +175,7 @@ std::string qemu_point_unavailable(const bench::SweepPoint& p) {
 // The point measured `repeat` times, keeping the fastest run: on a shared machine the other load
 // only ever adds time, so the least is the nearest to the point's own cost (every other figure is
 // the same run to run: the bake is deterministic).
-std::optional<MeasuredPoint> measured_point(const bench::SweepPoint& p, const fs::path& scene, double extent,
+std::optional<MeasuredPoint> measured_point(const bench::SweepPoint& p, const fs::path& scene, double scale,
                                             const fs::path& points_dir, int repeat, const std::string& label) {
   if (const std::string why = qemu_point_unavailable(p); !why.empty()) {
     std::fprintf(stderr, "%s %-24s skipped: %s\n", label.c_str(), p.name.c_str(), why.c_str());
@@ -184,7 +184,7 @@ std::optional<MeasuredPoint> measured_point(const bench::SweepPoint& p, const fs
   std::optional<MeasuredPoint> best;
   for (int run = 0; run < repeat; ++run) {
     try {
-      MeasuredPoint m = p.double_solver ? double_point(p, scene, extent, points_dir) : baked_point(p, scene, extent, points_dir);
+      MeasuredPoint m = p.double_solver ? double_point(p, scene, scale, points_dir) : baked_point(p, scene, scale, points_dir);
       if (!best || m.row.seconds.solution() < best->row.seconds.solution()) best = std::move(m);
     } catch (const std::runtime_error& e) {
       if (p.qemu_board.empty()) throw;  // the sweep's own points must run
@@ -201,7 +201,7 @@ std::optional<MeasuredPoint> measured_point(const bench::SweepPoint& p, const fs
 int run_bench(const BenchCommandOptions& o) {
   const bench::Sweep sweep = o.sweep == "elements" ? bench::make_element_sweep() : bench::make_sweep(o.quick);
   fs::create_directories(o.out / "points");
-  const double extent = bench::scene_extent(o.scene);
+  const double scale = bench::scene_mesh_scale(o.scene);
 
   // The bakes first, then the solves in this process (which raise its peak, and so every later
   // child's, as the reference would), then the reference; the table keeps the sweep's order.
@@ -210,17 +210,17 @@ int run_bench(const BenchCommandOptions& o) {
     for (std::size_t k = 0; k < sweep.points.size(); ++k) {
       if (sweep.points[k].double_solver != in_process) continue;
       const std::string label = "[" + std::to_string(k + 1) + "/" + std::to_string(sweep.points.size()) + "]";
-      if (auto m = measured_point(sweep.points[k], o.scene, extent, o.out / "points", o.repeat, label))
+      if (auto m = measured_point(sweep.points[k], o.scene, scale, o.out / "points", o.repeat, label))
         measured.emplace_back(k, std::move(*m));
     }
   std::sort(measured.begin(), measured.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
 
   const bench::ReferenceSpec& ref = sweep.reference;
-  std::fprintf(stderr, "reference: %s, %d samples, patch size %.4g (extent/%g), gauss-seidel to %g ...\n",
-               ref.form_factors.name.c_str(), ref.form_factors.samples, extent / ref.patches_per_extent, ref.patches_per_extent,
+  std::fprintf(stderr, "reference: %s, %d samples, patch size %.4g (scale/%g), gauss-seidel to %g ...\n",
+               ref.form_factors.name.c_str(), ref.form_factors.samples, scale / ref.patches_per_scale, ref.patches_per_scale,
                ref.tolerance);
   const bench::DoubleSolve reference = bench::solve_in_double(
-      o.scene, {extent / ref.patches_per_extent, ref.form_factors, "gauss-seidel", ref.tolerance});
+      o.scene, {scale / ref.patches_per_scale, ref.form_factors, "gauss-seidel", ref.tolerance});
   std::fprintf(stderr, "reference: %zu patches, form factors %.2f s, solve %.2f s\n", reference.field.size(),
                reference.seconds.form_factors, reference.seconds.solve);
 

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 #include <map>
+#include <tuple>
 #include <utility>
 
 #include <glm/glm.hpp>
@@ -91,6 +92,8 @@ std::vector<ContactSegment> contact_segments(const Scene& scene, int surface, co
   for (std::size_t si = 0; si < scene.surfaces.size(); ++si) {
     if (static_cast<int>(si) == surface) continue;
     for (const Face& face : scene.surfaces[si].faces) {
+      const bool standing = !std::all_of(face.vertices.begin(), face.vertices.end(),
+                                         [&](int v) { return near_plane(scene.positions[static_cast<std::size_t>(v)]); });
       for (std::size_t k = 0; k < face.vertices.size(); ++k) {
         const glm::dvec3& a = scene.positions[static_cast<std::size_t>(face.vertices[k])];
         const glm::dvec3& b = scene.positions[static_cast<std::size_t>(face.vertices[(k + 1) % face.vertices.size()])];
@@ -105,7 +108,9 @@ std::vector<ContactSegment> contact_segments(const Scene& scene, int surface, co
           return (glm::length(c.a - fa) <= tolerance && glm::length(c.b - fb) <= tolerance) ||
                  (glm::length(c.a - fb) <= tolerance && glm::length(c.b - fa) <= tolerance);
         };
-        if (std::none_of(segments.begin(), segments.end(), same)) segments.push_back({fa, fb});
+        const auto known = std::find_if(segments.begin(), segments.end(), same);
+        if (known == segments.end()) segments.push_back({fa, fb, standing});
+        else known->standing = known->standing || standing;
       }
     }
   }
@@ -115,14 +120,49 @@ std::vector<ContactSegment> contact_segments(const Scene& scene, int surface, co
 std::vector<ContactLine> lines_of(const std::vector<ContactSegment>& segments, double tolerance) {
   std::vector<ContactLine> lines;
   for (const ContactSegment& c : segments) {
-    const ContactLine line = line_through(c.a, c.b);
-    if (std::none_of(lines.begin(), lines.end(), [&](const ContactLine& l) { return same_line(l, line, tolerance); }))
-      lines.push_back(line);
+    ContactLine line = line_through(c.a, c.b);
+    line.standing = c.standing;
+    const auto known = std::find_if(lines.begin(), lines.end(),
+                                    [&](const ContactLine& l) { return same_line(l, line, tolerance); });
+    if (known == lines.end()) lines.push_back(line);
+    else known->standing = known->standing || line.standing;
   }
   return lines;
 }
 
-SurfacePolygons split_at_contacts(const Scene& scene, int surface, SurfacePolygons pieces, double tolerance) {
+std::vector<ContactLine> graded_lines(const std::vector<ContactLine>& lines, const SurfacePolygons& pieces,
+                                      const PlaneFrame& frame, double step, double tolerance) {
+  std::vector<ContactLine> chosen;
+  if (step <= 0.0) return chosen;
+  const std::vector<glm::dvec2> flat = frame.project(pieces.positions);
+  const auto crosses_inside = [&](const ContactLine& l) {
+    double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+    for (const auto& polygon : pieces.polygons)
+      for (int v : polygon) {
+        const double d = glm::dot(l.normal, flat[static_cast<std::size_t>(v)]) - l.offset;
+        lo = std::min(lo, d);
+        hi = std::max(hi, d);
+      }
+    return lo < -tolerance && hi > tolerance;
+  };
+  const auto clear_of = [&](const std::vector<ContactLine>& others, const ContactLine& l) {
+    return std::none_of(others.begin(), others.end(), [&](const ContactLine& o) { return same_line(o, l, 0.5 * step); });
+  };
+  // In order of direction and offset, so the choice does not depend on the order of the faces.
+  std::vector<ContactLine> sorted = lines;
+  std::sort(sorted.begin(), sorted.end(), [](const ContactLine& a, const ContactLine& b) {
+    return std::tie(a.normal.x, a.normal.y, a.offset) < std::tie(b.normal.x, b.normal.y, b.offset);
+  });
+  for (const ContactLine& line : sorted)
+    for (const double side : {-1.0, 1.0}) {
+      if (!line.standing) continue;
+      const ContactLine l{line.normal, line.offset + side * step};
+      if (crosses_inside(l) && clear_of(lines, l) && clear_of(chosen, l)) chosen.push_back(l);
+    }
+  return chosen;
+}
+
+SurfacePolygons split_at_contacts(const Scene& scene, int surface, SurfacePolygons pieces, double tolerance, double grading) {
   const Surface& s = scene.surfaces.at(static_cast<std::size_t>(surface));
   if (!s.planar || pieces.polygons.empty()) return pieces;
   const PlaneFrame frame = PlaneFrame::from(pieces.positions.at(static_cast<std::size_t>(pieces.polygons[0][0])), s.normal);
@@ -135,7 +175,8 @@ SurfacePolygons split_at_contacts(const Scene& scene, int surface, SurfacePolygo
   const std::vector<ContactLine> lines = lines_of(segments, tolerance);
   if (std::all_of(lines.begin(), lines.end(), [&](const ContactLine& l) { return parallel_to_a_side(l, pieces, frame); })) {
     SurfacePolygons whole = split_along(pieces, lines, frame, tolerance);
-    if (pieces_as_quads(whole, s.normal)) return whole;
+    if (pieces_as_quads(whole, s.normal))
+      return split_along(std::move(whole), graded_lines(lines, pieces, frame, grading, tolerance), frame, tolerance);
   }
   SurfacePolygons cut = split_at_segments(std::move(pieces), segments, frame, tolerance);
   for (const ContactSegment& c : segments)

@@ -37,6 +37,7 @@ namespace radbake::scene {
 struct ContactLine {
   glm::dvec2 normal{1.0, 0.0};
   double offset = 0.0;
+  bool standing = false;  // some of its contacts are ContactSegment::standing
 };
 
 // Convex polygons of one surface (its quads or triangles), counter-clockwise, into `positions`.
@@ -52,6 +53,9 @@ struct SurfacePolygons {
 struct ContactSegment {
   glm::dvec2 a{0.0};
   glm::dvec2 b{0.0};
+  // The touching face leaves the plane (a cabinet's side, a leg), so it shades the surface beside
+  // the contact; a face lying in the plane (a light in the ceiling, a rug) does not.
+  bool standing = false;
 };
 
 // The contacts of scene.surfaces[surface], whose convex polygons are `pieces` in the plane of
@@ -61,6 +65,17 @@ std::vector<ContactSegment> contact_segments(const Scene& scene, int surface, co
 
 // The lines through `segments`, each line once (within the tolerance).
 std::vector<ContactLine> lines_of(const std::vector<ContactSegment>& segments, double tolerance);
+
+// Lines parallel to each standing one of `lines`, `step` to either side, that cross the inside of `pieces` and
+// lie at least step / 2 from every contact line and every line already chosen (the lines taken in
+// order of direction and offset, so two contacts closer than a step share their graded lines): the first row of
+// patches beside a contact is `step` wide, not a whole patch. Radiosity changes fastest next to a
+// contact (the floor darkens toward a table leg's foot, the wall toward a shelf's underside) and a
+// receiver beside it (the leg, the shelf) sees that strip under the largest form factors, so a
+// patch-wide strip there biases the receiver's mean by percents (issue 16's legs: +2 % at high).
+// The reference meshes are graded the same way toward each cut (scenes/make_rooms.py).
+std::vector<ContactLine> graded_lines(const std::vector<ContactLine>& lines, const SurfacePolygons& pieces,
+                                      const PlaneFrame& frame, double step, double tolerance);
 
 // Every polygon cut by every line: a vertex within `tolerance` of a line counts as on it (no
 // sliver thinner than the tolerance), an edge crossing it gets one new point shared by both
@@ -76,8 +91,10 @@ SurfacePolygons split_at_segments(SurfacePolygons pieces, const std::vector<Cont
 
 // The mesher's entry: the pieces of scene.surfaces[surface] split along all its contacts (within
 // `tolerance` of its plane, scene units): whole lines if that leaves quads, else segments (above).
+// With whole lines and `grading` > 0, also along graded_lines(..., grading, ...) (segments: none).
 // A non-planar surface is returned as it is.
-SurfacePolygons split_at_contacts(const Scene& scene, int surface, SurfacePolygons pieces, double tolerance);
+SurfacePolygons split_at_contacts(const Scene& scene, int surface, SurfacePolygons pieces, double tolerance,
+                                  double grading = 0.0);
 
 // The pieces as quads when every one is a strictly convex quad (the grid's input), else empty.
 std::optional<std::vector<std::array<int, 4>>> pieces_as_quads(const SurfacePolygons& pieces, const glm::dvec3& normal);

@@ -123,7 +123,7 @@ void texture_patches(PatchMesh& mesh, std::size_t first, const Scene& scene, con
 
 }  // namespace
 
-double default_patch_size(const Scene& scene) { return scene.extent() / 16.0; }
+double default_patch_size(const Scene& scene) { return scene.mesh_scale() / 16.0; }
 
 PatchMesh mesh_scene(const Scene& scene, const MeshOptions& options) {
   PatchMesh mesh;
@@ -166,8 +166,11 @@ PatchMesh mesh_scene(const Scene& scene, const MeshOptions& options) {
     // Its convex pieces (quads where it pairs into them, else triangles), split along the contacts
     // of the geometry touching it (scene/contact_lines.h), then gridded or refined.
     SurfacePolygons pieces = surface_pieces(surface, scene.positions);
-    if (contact_tolerance >= 0.0) pieces = split_at_contacts(scene, id, std::move(pieces), contact_tolerance);
     const double size = surface_patch_size(pieces.positions, mesh.patch_size, options.min_pieces_across);
+    // Graded only where the grid cuts the surface at all: a surface one patch across stays coarse
+    // (and the reference meshes, meshed with a patch size above every cell, keep their cells).
+    const double grading = size < longest_side(pieces.positions) ? options.contact_grading * size : 0.0;
+    if (contact_tolerance >= 0.0) pieces = split_at_contacts(scene, id, std::move(pieces), contact_tolerance, grading);
     if (const auto quads = pieces_as_quads(pieces, surface.normal)) {
       const QuadGrid grid = grid_quads(pieces.positions, *quads, size);
       const int base = append_positions(mesh, grid.positions, id);

@@ -46,12 +46,21 @@ inline constexpr double kTriangleEdgeFactor = 1.4142135623730951;
 // √2 texels always holds a texel centre, so radius patch_size / (4√2).
 inline constexpr double kMinInradius = 0.1767766952966369;
 
+// MeshOptions::contact_grading's default: the reference meshes' own grading toward each cut
+// (scenes/make_rooms.py). Of 0, 0.125, 0.25 and 0.5, 0.125 and 0.25 hold both furnished rooms
+// within 1 % at high and 3 % at normal, and 0.25 is far the better at draft (the long room's worst
+// surface 2.8 % against 8.9 %): docs/bench/furnished-rooms.md.
+inline constexpr double kContactGrading = 0.25;
+
 struct MeshOptions {
   double patch_size = 0.0;  // scene units; 0: default_patch_size(scene)
   // Relative to the scene's extent: geometry this close to a surface's plane touches it, and the
   // surface is split along it (scene/contact_lines.h). 0 splits along exact contacts only;
   // negative: no splitting (the grid rule alone).
   double contact_tolerance = 1e-3;
+  // Beside each standing contact cut along a whole line, the first row of patches is this many
+  // patch sizes wide (scene/contact_lines.h, graded_lines); 0: the grid alone.
+  double contact_grading = kContactGrading;
   // Each surface's patches are at most its longest side / this (scene/surface_size.h), so a small
   // object gets patches of its own scale; 0: patch_size alone. Off by default: it cuts a small
   // surface finer than its neighbour (the Cornell light and its ceiling), and they then no longer
@@ -59,7 +68,7 @@ struct MeshOptions {
   int min_pieces_across = 0;
 };
 
-// The scene's extent / 16.
+// The scene's mesh scale / 16 (Scene::mesh_scale).
 double default_patch_size(const Scene& scene);
 
 struct Patch {

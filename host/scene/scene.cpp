@@ -1,6 +1,7 @@
 #include "scene/scene.h"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 
 #include <glm/glm.hpp>
@@ -27,6 +28,12 @@ Bounds Scene::bounds() const {
     }
   }
   return any ? b : Bounds{};
+}
+
+double Scene::mesh_scale() const {
+  const Bounds b = bounds();
+  const glm::dvec3 s = b.max - b.min;
+  return std::sqrt((s.x * s.y + s.y * s.z + s.z * s.x) / 3.0);
 }
 
 double Scene::extent() const {

@@ -113,6 +113,14 @@ struct Scene {
   // The largest side of the bounding box, in scene units: the yardstick for default patch sizes
   // and tolerances.
   double extent() const;
+  // The length the presets' patch sizes are shares of: the side of the cube whose surface area is
+  // the bounding box's. A cube's side (the Cornell box: 554.7 against its extent 559.2), but well
+  // under the longest side of a long or low room (the long room: 4.19 m against 8 m), so such a
+  // room gets patches as fine as a cube-shaped room with its surface area, not one whose side is
+  // its length. Sized by the extent, the long room's high preset left its 25 cm deep shelf one
+  // patch deep and the wall under it (a shadow's edge) 40 cm patches: 3 to 7 % off its reference
+  // (docs/bench/furnished-rooms.md).
+  double mesh_scale() const;
 };
 
 }  // namespace radbake::scene

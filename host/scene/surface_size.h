@@ -15,6 +15,9 @@ namespace radbake::scene {
 // meet it (their patch size is already a twentieth of the room).
 inline constexpr int kMinPiecesAcross = 4;
 
+// The longest side of the bounding box of `points`; 0 when empty.
+double longest_side(const std::vector<glm::dvec3>& points);
+
 // min(patch_size, the longest side of the bounding box of `points` / min_pieces); patch_size
 // itself when min_pieces is 0.
 double surface_patch_size(const std::vector<glm::dvec3>& points, double patch_size, int min_pieces);

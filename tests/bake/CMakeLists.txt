@@ -1,7 +1,7 @@
 # The bake end to end (host/bake): its own binary, since each test runs the emulator board.
 # One QEMU at a time (tests/qemu): one of these tests runs the Cortex-M3 image.
 radbake_test_binary(bake SOURCES baker_test.cpp form_factor_stage_test.cpp bake_report_test.cpp white_walls_test.cpp surfaces_test.cpp textures_test.cpp
-                    capacity_check_test.cpp stage_test.cpp link_report_test.cpp elements_bake_test.cpp LINKS radbake_bake radbake_scene_test_support
+                    capacity_check_test.cpp stage_test.cpp link_report_test.cpp elements_bake_test.cpp contact_grading_test.cpp LINKS radbake_bake radbake_scene_test_support
                     PROPERTIES RESOURCE_LOCK qemu)
 
 # A stage added as a new one is, in its own binary: every bake there runs it.

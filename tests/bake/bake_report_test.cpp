@@ -14,7 +14,7 @@ namespace {
 const char* const kFullReport = R"({
   "scene": {
     "file": "room.obj", "units": {"metres_per_unit": 0.001, "source": "option"},
-    "surfaces": 9, "occluder_surfaces": 1, "occluder_faces": 12, "patch_size": 70.5, "patches": 534, "channels": 3,
+    "surfaces": 9, "occluder_surfaces": 1, "occluder_faces": 12, "patch_size": 70.5, "contact_grading": 0.25, "patches": 534, "channels": 3,
     "warnings": ["room.obj:4: a warning"], "reflectance_ceiling": 0.98,
     "surfaces_dropped": [{"surface": "glass", "reason": "neither reflects nor emits: blocks light only, not solved"}],
     "patches_solved": 526,

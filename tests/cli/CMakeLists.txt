@@ -8,8 +8,9 @@ add_test(NAME cli_rejects_a_bad_option COMMAND radbake demo --tolerance 2)
 set_tests_properties(cli_rejects_a_bad_option PROPERTIES WILL_FAIL TRUE)
 set(_scenes ${RADBAKE_SHARED_SCENES})
 add_test(NAME cli_scene_loads_the_measured_cornell_box COMMAND radbake scene ${_scenes}/cornell_box.obj)
-# 2403: the floor split along the two turned blocks' footprints (scene/contact_lines.h); 1898 before.
-set_tests_properties(cli_scene_loads_the_measured_cornell_box PROPERTIES PASS_REGULAR_EXPRESSION "2403 patches, 3 channels")
+# 2418: the floor split along the two turned blocks' footprints (scene/contact_lines.h; 1898 before),
+# at the mesh scale's patch size (Scene::mesh_scale: 2403 at the extent's).
+set_tests_properties(cli_scene_loads_the_measured_cornell_box PROPERTIES PASS_REGULAR_EXPRESSION "2418 patches, 3 channels")
 # A bad file: a non-zero exit, and a message naming the file and line (two tests, since CTest
 # checks either the status or the output, not both).
 foreach(bad_line invalid-face-definition:15 invalid-relative-face-index:1)

@@ -95,7 +95,7 @@ TEST(ContactLines, BoxOnAFloorSplitsTheFloorAlongItsFootprint) {
   Builder b;
   const int floor = floor_of(b);
   b.box("box", {1.0, 0.0, 1.3}, {2.2, 0.8, 2.1}, false, true);
-  const PatchMesh mesh = mesh_scene(b.scene, {.patch_size = 1.5, .min_pieces_across = 0});
+  const PatchMesh mesh = mesh_scene(b.scene, {.patch_size = 1.5, .contact_grading = 0.0, .min_pieces_across = 0});
   // Unsplit, 1.5 cuts the floor 3 × 3 and every footprint edge crosses patches.
   EXPECT_EQ(patches_across(mesh, floor, {1.0, 0, 0}, kZ), 0);
   EXPECT_EQ(patches_across(mesh, floor, {2.2, 0, 0}, kZ), 0);
@@ -112,7 +112,7 @@ TEST(ContactLines, CabinetAgainstAWallSplitsTheWallAndTheFloor) {
   const int floor = floor_of(b);
   const int wall = wall_of(b);
   b.box("cabinet", {1.5, 0.0, 0.0}, {2.5, 0.9, 0.5}, false, false);
-  const PatchMesh mesh = mesh_scene(b.scene, {.patch_size = 2.0, .min_pieces_across = 0});
+  const PatchMesh mesh = mesh_scene(b.scene, {.patch_size = 2.0, .contact_grading = 0.0, .min_pieces_across = 0});
   EXPECT_EQ(patches_across(mesh, wall, {1.5, 0, 0}, kY), 0);
   EXPECT_EQ(patches_across(mesh, wall, {2.5, 0, 0}, kY), 0);
   EXPECT_EQ(patches_across(mesh, wall, {0, 0.9, 0}, kX), 0);
@@ -139,6 +139,69 @@ TEST(ContactLines, ThinShelfInAWallGetsItsOwnStripOfWall) {
   expect_well_formed(b.scene, mesh);
 }
 
+// The distinct heights (to 1e-9) of `surface`'s patch corners: its grid's horizontal lines.
+std::vector<double> heights_of(const PatchMesh& mesh, int surface) {
+  std::vector<double> ys;
+  for (const Patch& p : mesh.patches)
+    if (p.surface == surface)
+      for (int k = 0; k < p.vertex_count; ++k)
+        ys.push_back(mesh.positions[static_cast<std::size_t>(p.vertices[static_cast<std::size_t>(k)])].y);
+  std::sort(ys.begin(), ys.end());
+  ys.erase(std::unique(ys.begin(), ys.end(), [](double a, double b) { return std::abs(a - b) < 1e-9; }), ys.end());
+  return ys;
+}
+
+TEST(ContactLines, GradingPutsARowAQuarterOfAPatchWideBesideEachContact) {
+  Builder b;
+  const int wall = wall_of(b);
+  b.box("cabinet", {1.5, 0.0, 0.0}, {2.5, 0.9, 0.5}, false, false);
+  const PatchMesh mesh = mesh_scene(b.scene, {.patch_size = 1.0, .contact_grading = 0.25, .min_pieces_across = 0});
+  // The cabinet's top edge at 0.9 gets lines 0.25 below and above; then the grid: 0.9 → 3 in
+  // ceil(1.85 / 1) = 2 rows above 1.15, 0 → 0.65 in one.
+  const std::vector<double> ys = heights_of(mesh, wall);
+  ASSERT_EQ(ys.size(), 6u);
+  EXPECT_NEAR(ys[1], 0.65, 1e-12);
+  EXPECT_NEAR(ys[2], 0.9, 1e-12);
+  EXPECT_NEAR(ys[3], 1.15, 1e-12);
+  // Its sides at 1.5 and 2.5 likewise: no patch crosses 1.25, 1.75, 2.25 or 2.75.
+  for (const double x : {1.25, 1.75, 2.25, 2.75}) EXPECT_EQ(patches_across(mesh, wall, {x, 0, 0}, kY), 0) << x;
+  EXPECT_NEAR(patch_area(mesh, wall), 12.0, 1e-12);
+  expect_well_formed(b.scene, mesh);
+}
+
+TEST(ContactLines, GradingLeavesNoLineWithinHalfAStepOfAnother) {
+  Builder b;
+  const int wall = wall_of(b);
+  b.box("shelf", {0.8, 1.5, 0.0}, {2.0, 1.52, 0.25}, true, false);
+  const PatchMesh mesh = mesh_scene(b.scene, {.patch_size = 1.0, .contact_grading = 0.25, .min_pieces_across = 0});
+  // Contacts at 1.5 and 1.52, taken in order of height: 1.5's lines 1.25 and 1.75 are graded,
+  // 1.52's 1.27 and 1.77 are not (0.02 from those), nor is anything inside the 2 cm strip.
+  const std::vector<double> ys = heights_of(mesh, wall);
+  for (std::size_t k = 1; k < ys.size(); ++k)
+    if (ys[k] > 1.0 && ys[k] < 2.0) {
+      EXPECT_GE(ys[k] - ys[k - 1], 0.02 - 1e-12) << ys[k];
+    }
+  std::vector<double> near_shelf;
+  for (double y : ys)
+    if (y > 1.0 && y < 2.0) near_shelf.push_back(y);
+  ASSERT_EQ(near_shelf.size(), 4u);
+  EXPECT_NEAR(near_shelf[0], 1.25, 1e-12);
+  EXPECT_NEAR(near_shelf[1], 1.5, 1e-12);
+  EXPECT_NEAR(near_shelf[2], 1.52, 1e-12);
+  EXPECT_NEAR(near_shelf[3], 1.75, 1e-12);
+  expect_well_formed(b.scene, mesh);
+}
+
+TEST(ContactLines, ASurfaceOnePatchAcrossIsNotGraded) {
+  Builder b;
+  const int floor = floor_of(b);
+  b.box("box", {1.0, 0.0, 1.3}, {2.2, 0.8, 2.1}, false, true);
+  // A patch size above the floor's side: it is cut along the footprint only (3 × 3), as the
+  // reference meshes, meshed with a patch size above every cell, keep their cells.
+  const PatchMesh mesh = mesh_scene(b.scene, {.patch_size = 5.0, .contact_grading = 0.25, .min_pieces_across = 0});
+  EXPECT_EQ(patches_of(mesh, floor), 9);
+}
+
 TEST(ContactLines, NearlyTouchingCountsWithinTheToleranceOnly) {
   for (const auto& [gap, split] :
        std::vector<std::pair<double, bool>>{{0.0, true}, {0.003, true}, {0.005, false}, {0.1, false}}) {
@@ -146,7 +209,7 @@ TEST(ContactLines, NearlyTouchingCountsWithinTheToleranceOnly) {
     const int floor = floor_of(b);
     b.box("box", {1.0, gap, 1.3}, {2.2, 0.8, 2.1}, true, true);
     // Extent 4: the default tolerance 1e-3 is 4 mm.
-    const PatchMesh mesh = mesh_scene(b.scene, {.patch_size = 1.5, .min_pieces_across = 0});
+    const PatchMesh mesh = mesh_scene(b.scene, {.patch_size = 1.5, .contact_grading = 0.0, .min_pieces_across = 0});
     EXPECT_EQ(patches_across(mesh, floor, {1.0, 0, 0}, kZ) == 0, split) << gap;
     EXPECT_EQ(patches_of(mesh, floor), split ? 16 : 9) << gap;
     expect_well_formed(b.scene, mesh);
@@ -264,7 +327,7 @@ TEST(SurfaceSize, SmallObjectGetsPatchesOfItsOwnScale) {
   const int floor = floor_of(b);
   b.box("box", {1.0, 0.0, 1.0}, {1.4, 0.4, 1.4}, false, false);
   // Asked for: per-surface sizing is off by default (MeshOptions::min_pieces_across).
-  const PatchMesh mesh = mesh_scene(b.scene, {.patch_size = 1.5, .min_pieces_across = kMinPiecesAcross});
+  const PatchMesh mesh = mesh_scene(b.scene, {.patch_size = 1.5, .contact_grading = 0.0, .min_pieces_across = kMinPiecesAcross});
   EXPECT_EQ(patches_of(mesh, floor + 1), 16);  // box_top
   // x and z: 0–1 | 1–1.4 | 1.4–4 at 1 m → 1 + 1 + 3.
   EXPECT_EQ(patches_of(mesh, floor), 25);

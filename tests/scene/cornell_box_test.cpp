@@ -121,7 +121,9 @@ TEST(CornellBoxObj, ReportsExactlyItsQuirks) {
 
 TEST(CornellBoxObj, MeshesAtSixteenPatchesPerWallSideByDefault) {
   const PatchMesh mesh = mesh_scene(box().scene);
-  EXPECT_DOUBLE_EQ(mesh.patch_size, 559.2 / 16);
+  // Its mesh scale, sqrt((556 × 548.8 + 548.8 × 559.2 + 559.2 × 556) / 3), within 1 % of its extent
+  // 559.2: every wall still 16 × 16 (the grid's 1 % slack).
+  EXPECT_NEAR(mesh.patch_size, 554.6581 / 16, 1e-4 / 16);
   EXPECT_TRUE(mesh.occluder_surfaces.empty());
   EXPECT_FALSE(mesh.grey);
   EXPECT_EQ(mesh.channel_count(), 3);

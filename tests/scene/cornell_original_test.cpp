@@ -100,7 +100,7 @@ TEST(CornellOriginal, ReportsExactlyItsQuirks) {
 
 TEST(CornellOriginal, MeshesWellFormed) {
   const PatchMesh mesh = mesh_scene(box().scene);
-  EXPECT_DOUBLE_EQ(mesh.patch_size, box().scene.extent() / 16);
+  EXPECT_DOUBLE_EQ(mesh.patch_size, box().scene.mesh_scale() / 16);
   EXPECT_FALSE(mesh.grey);
   testing::expect_well_formed(box().scene, mesh);
   EXPECT_LE(testing::longest_edge(mesh, 4), kTriangleEdgeFactor * 1.01 * mesh.patch_size);  // the split wall: triangles

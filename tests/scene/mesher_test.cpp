@@ -46,12 +46,27 @@ int patches_of(const PatchMesh& mesh, int surface) {
   return count;
 }
 
-TEST(Mesher, DefaultPatchSizeIsASixteenthOfTheExtent) {
+TEST(Mesher, DefaultPatchSizeIsASixteenthOfTheMeshScale) {
   const Scene scene = polygons_scene({{{0, 0, 0}, {3, 0, 0}, {3, 2, 0}, {0, 2, 0}}});
-  EXPECT_DOUBLE_EQ(default_patch_size(scene), 3.0 / 16);
+  // A flat 3 × 2 scene: its bounding box's surface area 2 × 6 is a cube's of side √2.
+  EXPECT_DOUBLE_EQ(scene.mesh_scale(), std::sqrt(2.0));
+  EXPECT_DOUBLE_EQ(default_patch_size(scene), std::sqrt(2.0) / 16);
   const PatchMesh mesh = mesh_scene(scene);
-  EXPECT_DOUBLE_EQ(mesh.patch_size, 3.0 / 16);
-  EXPECT_EQ(mesh.patches.size(), 16u * 11u);  // 2 / (3/16) = 10.7 → 11
+  EXPECT_DOUBLE_EQ(mesh.patch_size, std::sqrt(2.0) / 16);
+  EXPECT_EQ(mesh.patches.size(), 34u * 23u);  // 3 / (√2/16) = 33.9 → 34, 2 / (√2/16) = 22.6 → 23
+}
+
+// Scene::mesh_scale: a cube's side for a cube; for the long room's 8 × 3 × 2.6 m box, 4.19 m, not
+// its 8 m extent, so its patches are those of a cube-shaped room with its surface area.
+TEST(Mesher, MeshScaleIsACubesSideAndLessThanALongRoomsLength) {
+  const Scene cube = polygons_scene({{{0, 0, 0}, {2, 0, 0}, {2, 2, 0}, {0, 2, 0}}, {{0, 0, 2}, {0, 2, 2}, {2, 2, 2}, {2, 0, 2}}});
+  EXPECT_DOUBLE_EQ(cube.extent(), 2.0);
+  EXPECT_DOUBLE_EQ(cube.mesh_scale(), 2.0);
+  const Scene room = polygons_scene(
+      {{{0, 0, 0}, {8, 0, 0}, {8, 0, 3}, {0, 0, 3}}, {{0, 2.6, 0}, {0, 2.6, 3}, {8, 2.6, 3}, {8, 2.6, 0}}});
+  EXPECT_DOUBLE_EQ(room.extent(), 8.0);
+  EXPECT_NEAR(room.mesh_scale(), std::sqrt((8 * 3 + 3 * 2.6 + 2.6 * 8) / 3), 1e-12);
+  EXPECT_NEAR(room.mesh_scale(), 4.187, 1e-3);
 }
 
 TEST(Mesher, RectangleCountFollowsPatchSize) {

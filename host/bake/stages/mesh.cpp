@@ -11,11 +11,12 @@ namespace {
 StageOutcome mesh(BakeContext& ctx) {
   const LoadedScene& loaded = ctx.artefacts.get<LoadedScene>();
   const ResolvedSettings& settings = ctx.artefacts.get<ResolvedSettings>();
-  const MeshedScene& meshed = ctx.artefacts.put(run_mesh_stage(ctx.options.scene, loaded.scene, settings.patch_size));
+  const MeshedScene& meshed = ctx.artefacts.put(
+      run_mesh_stage(ctx.options.scene, loaded.scene, settings.patch_size, settings.contact_grading));
   ctx.artefacts.put(
       GeometryKey{form_factor_stage_key(meshed.form_factor_scene, settings.form_factors), meshed.mesh.patches.size()});
   check_display_lightmap(loaded.scene, meshed.mesh, settings.lightmap);  // --uv scene's refusals come before the solve
-  ctx.report.scene = scene_report(ctx.options.scene, loaded, meshed.mesh, settings.patch_size);
+  ctx.report.scene = scene_report(ctx.options.scene, loaded, meshed.mesh, settings.patch_size, settings.contact_grading);
   ctx.report.surfaces = surface_reports(loaded.scene, meshed.mesh);
   return {};
 }
