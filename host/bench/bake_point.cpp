@@ -2,10 +2,23 @@
 
 #include <fstream>
 #include <stdexcept>
+#include <string>
 
 #include "bench/run_program.h"
 
 namespace radbake::bench {
+namespace {
+
+// The last non-empty line of `file` (a refused bake's reason), or "" when there is none.
+std::string last_line_of(const std::filesystem::path& file) {
+  std::ifstream in(file);
+  std::string line, last;
+  while (std::getline(in, line))
+    if (!line.empty()) last = line;
+  return last;
+}
+
+}  // namespace
 
 BakedPoint bake_point(const std::filesystem::path& radbake_exe, const std::filesystem::path& scene,
                       const std::vector<std::string>& args, const std::filesystem::path& out_dir,
@@ -15,8 +28,8 @@ BakedPoint bake_point(const std::filesystem::path& radbake_exe, const std::files
   for (const char* a : {"--out", out_dir.c_str(), "--quiet"}) command.emplace_back(a);
   const ProgramRun run = run_program(command, log);
   if (!run.ok())
-    throw std::runtime_error("the bake into " + out_dir.string() + " failed (" + run.describe() + "); its output is in " +
-                             log.string());
+    throw std::runtime_error("the bake into " + out_dir.string() + " failed (" + run.describe() + "): " + last_line_of(log) +
+                             " (its output is in " + log.string() + ")");
 
   BakedPoint point;
   const std::filesystem::path report_path = out_dir / "report.json";

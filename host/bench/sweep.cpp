@@ -58,7 +58,7 @@ Sweep make_sweep(bool quick) {
     for (SweepPoint& p : s.points) p.patches_per_scale = 4;
     return s;
   }
-  // Finer than any point (extent/24 against high's /20 and normal's /16) with the accurate kernel at
+  // Finer than any point (scale/24 against high's /20 and normal's /16) with the accurate kernel at
   // as many samples as any point uses; finer still (/32) took more than the few minutes the whole
   // sweep may take on two cores (its form factors alone are 80-150 s of the default sweep).
   s.reference.patches_per_scale = 24;
@@ -83,17 +83,20 @@ Sweep make_sweep(bool quick) {
     s.points.push_back(knob_point("contact grading", "--contact-grading", grading));
   for (const char* bits : {"8", "12"}) s.points.push_back(knob_point("bits", "--ff-bits", bits));
   for (const char* tol : {"1e-2", "1e-3", "1e-5"}) s.points.push_back(knob_point("tolerance", "--tolerance", tol));
-  // Resident against streaming on a mesh that fits the emulator resident (240 KiB arena: extent/5,
-  // about 240 patches; normal's 1,936 would need 7.4 MB), so the pair differs in the mode alone.
+  // Resident against streaming on a mesh that fits the emulator resident (240 KiB arena: scale/4,
+  // 184 patches on the Cornell box, 289 on the long room; normal's 2,456 would need 7.4 MB), so
+  // the pair differs in the mode alone. The dining room's 364 RGB patches there are more than the
+  // arena holds resident (340): its resident point is skipped, saying so.
   for (const char* mode : {"resident", "streaming"}) {
     SweepPoint p = knob_point("mode", "--mode", mode);
-    p.value += ", scale/5";
-    p.patches_per_scale = 5;
+    p.value += ", scale/4";
+    p.patches_per_scale = 4;
+    p.may_not_fit = std::string(mode) == "resident";
     s.points.push_back(p);
   }
   s.points.push_back(double_solver_point());
   // The two-level solve (--elements K, bake/element_stage.h): coarse patches shoot, K × K elements
-  // each receive by a final gather; extent/8 with 2 × 2 has normal's element count.
+  // each receive by a final gather; scale/8 with 2 × 2 has normal's element count.
   for (const auto& [per_scale, k] : {std::pair{8, 2}, std::pair{8, 3}, std::pair{6, 3}}) {
     const std::string n = std::to_string(per_scale), kk = std::to_string(k);
     SweepPoint p = point("elements-" + kk + "-extent-" + n, "elements", kk + " x " + kk + ", scale/" + n,
@@ -101,9 +104,9 @@ Sweep make_sweep(bool quick) {
     p.patches_per_scale = per_scale;
     s.points.push_back(p);
   }
-  // The solve on a Cortex-M3 under QEMU, its instructions counted: extent/4 (153 patches on the
+  // The solve on a Cortex-M3 under QEMU, its instructions counted: scale/4 (184 patches on the
   // Cornell box) is resident in the M3's 56 KiB arena and takes about 8 s at QEMU's UART speed.
-  SweepPoint m3 = point("target-qemu-m3", "target", "qemu:m3, extent/4",
+  SweepPoint m3 = point("target-qemu-m3", "target", "qemu:m3, scale/4",
                         {"--quality", "normal", "--target", "qemu:m3", "--count-instructions"});
   m3.patches_per_scale = 4;
   m3.qemu_board = "m3";

@@ -27,6 +27,9 @@ struct SweepPoint {
   // why, when the board's image is not built or the bake on it fails, since the sweep's other
   // points do not need it.
   std::string qemu_board;
+  // The target may refuse the point's mesh (resident on a scene whose coarse mesh is still more
+  // than the arena holds): the bench skips it, saying why, rather than stopping the sweep.
+  bool may_not_fit = false;
 };
 
 struct ReferenceSpec {

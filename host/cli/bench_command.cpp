@@ -187,7 +187,7 @@ std::optional<MeasuredPoint> measured_point(const bench::SweepPoint& p, const fs
       MeasuredPoint m = p.double_solver ? double_point(p, scene, scale, points_dir) : baked_point(p, scene, scale, points_dir);
       if (!best || m.row.seconds.solution() < best->row.seconds.solution()) best = std::move(m);
     } catch (const std::runtime_error& e) {
-      if (p.qemu_board.empty()) throw;  // the sweep's own points must run
+      if (p.qemu_board.empty() && !p.may_not_fit) throw;  // the sweep's own points must run
       std::fprintf(stderr, "%s %-24s skipped: %s\n", label.c_str(), p.name.c_str(), e.what());
       return std::nullopt;
     }
