@@ -10,7 +10,7 @@ namespace radbake::bench {
 
 // The shooter sizes (mesh scale/N) and elements per side the grid crosses.
 struct ElementGrid {
-  std::vector<int> per_scale{5, 6, 7, 8, 9};  // extent/10 sends 7.9 MB at 2 × 2 already
+  std::vector<int> per_scale{5, 6, 7, 8, 9};  // /10 sent 7.9 MB at 2 × 2 already (at the extent's size)
   std::vector<int> per_side{2, 3, 4};
 };
 

@@ -77,14 +77,14 @@ Sweep make_sweep(bool quick) {
     p.patches_per_scale = per_scale;
     s.points.push_back(p);
   }
-  // The row beside each standing contact (scene::MeshOptions::contact_grading, default 0.25): none
-  // and twice as wide; chosen on the furnished rooms (docs/bench/furnished-rooms.md).
+  // The row beside each standing contact (scene::MeshOptions::contact_grading, default 0.25): none,
+  // half and twice as wide; chosen on the furnished rooms (docs/bench/furnished-rooms.md).
   for (const char* grading : {"0", "0.125", "0.5"})
     s.points.push_back(knob_point("contact grading", "--contact-grading", grading));
   for (const char* bits : {"8", "12"}) s.points.push_back(knob_point("bits", "--ff-bits", bits));
   for (const char* tol : {"1e-2", "1e-3", "1e-5"}) s.points.push_back(knob_point("tolerance", "--tolerance", tol));
   // Resident against streaming on a mesh that fits the emulator resident (240 KiB arena: scale/4,
-  // 184 patches on the Cornell box, 289 on the long room; normal's 2,456 would need 7.4 MB), so
+  // 184 patches on the Cornell box, 289 on the long room; normal's mesh needs megabytes), so
   // the pair differs in the mode alone. The dining room's 364 RGB patches there are more than the
   // arena holds resident (340): its resident point is skipped, saying so.
   for (const char* mode : {"resident", "streaming"}) {

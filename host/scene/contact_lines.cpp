@@ -153,12 +153,13 @@ std::vector<ContactLine> graded_lines(const std::vector<ContactLine>& lines, con
   std::sort(sorted.begin(), sorted.end(), [](const ContactLine& a, const ContactLine& b) {
     return std::tie(a.normal.x, a.normal.y, a.offset) < std::tie(b.normal.x, b.normal.y, b.offset);
   });
-  for (const ContactLine& line : sorted)
+  for (const ContactLine& line : sorted) {
+    if (!line.standing) continue;
     for (const double side : {-1.0, 1.0}) {
-      if (!line.standing) continue;
       const ContactLine l{line.normal, line.offset + side * step};
       if (crosses_inside(l) && clear_of(lines, l) && clear_of(chosen, l)) chosen.push_back(l);
     }
+  }
   return chosen;
 }
 
